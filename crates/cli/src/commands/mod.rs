@@ -1,0 +1,9 @@
+//! One module per subcommand; each has `Args` (clap) and `run`.
+
+pub(crate) mod anfis;
+pub(crate) mod bench;
+pub(crate) mod eval;
+pub(crate) mod reproduce;
+pub(crate) mod simulate;
+pub(crate) mod stability;
+pub(crate) mod train;

@@ -1,0 +1,177 @@
+#![doc = include_str!("../README.md")]
+#![no_std]
+
+#[cfg(feature = "std")]
+extern crate std;
+
+#[cfg(feature = "std")]
+mod counted;
+
+#[cfg(feature = "std")]
+pub use counted::{Counted, OpCounts};
+
+use core::fmt::{Debug, Display};
+use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
+
+/// A real scalar: what fuzzymap's model, inference engine and controllers compute with.
+///
+/// Implemented for `f64`, `f32` and (feature `std`) the operation-counting [`Counted`].
+/// Transcendental functions on `f32`/`f64` come from `libm`, so they are the same functions
+/// with and without `std`.
+pub trait Real:
+    Copy
+    + Debug
+    + Display
+    + Default
+    + PartialOrd
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+    + MulAssign
+    + DivAssign
+    + 'static
+{
+    /// 0.
+    const ZERO: Self;
+    /// 1.
+    const ONE: Self;
+    /// Converts from `f64` (rounding to nearest for `f32`).
+    fn from_f64(v: f64) -> Self;
+    /// Converts to `f64` (exact for `f32` and `f64`).
+    fn to_f64(self) -> f64;
+    /// Square root.
+    fn sqrt(self) -> Self;
+    /// Sine (argument in radians).
+    fn sin(self) -> Self;
+    /// Cosine (argument in radians).
+    fn cos(self) -> Self;
+    /// Four-quadrant arctangent of `self / x`, in radians.
+    fn atan2(self, x: Self) -> Self;
+    /// e^self.
+    fn exp(self) -> Self;
+    /// Natural logarithm.
+    fn ln(self) -> Self;
+    /// self^e for a real exponent.
+    fn powf(self, e: Self) -> Self;
+    /// Absolute value.
+    fn abs(self) -> Self;
+    /// True unless NaN or ±∞.
+    fn is_finite(self) -> bool;
+    /// The smaller of two values (the other one when one is NaN).
+    #[inline]
+    fn min(self, other: Self) -> Self {
+        if other < self {
+            other
+        } else {
+            self
+        }
+    }
+    /// The larger of two values.
+    #[inline]
+    fn max(self, other: Self) -> Self {
+        if other > self {
+            other
+        } else {
+            self
+        }
+    }
+    /// Sine and cosine together.
+    #[inline]
+    fn sin_cos(self) -> (Self, Self) {
+        (self.sin(), self.cos())
+    }
+}
+
+macro_rules! impl_real {
+    ($t:ty, $sqrt:path, $sin:path, $cos:path, $atan2:path, $exp:path, $ln:path, $pow:path, $abs:path) => {
+        impl Real for $t {
+            const ZERO: Self = 0.0;
+            const ONE: Self = 1.0;
+            #[inline]
+            fn from_f64(v: f64) -> Self {
+                v as $t
+            }
+            #[inline]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+            #[inline]
+            fn sqrt(self) -> Self {
+                $sqrt(self)
+            }
+            #[inline]
+            fn sin(self) -> Self {
+                $sin(self)
+            }
+            #[inline]
+            fn cos(self) -> Self {
+                $cos(self)
+            }
+            #[inline]
+            fn atan2(self, x: Self) -> Self {
+                $atan2(self, x)
+            }
+            #[inline]
+            fn exp(self) -> Self {
+                $exp(self)
+            }
+            #[inline]
+            fn ln(self) -> Self {
+                $ln(self)
+            }
+            #[inline]
+            fn powf(self, e: Self) -> Self {
+                $pow(self, e)
+            }
+            #[inline]
+            fn abs(self) -> Self {
+                $abs(self)
+            }
+            #[inline]
+            fn is_finite(self) -> bool {
+                <$t>::is_finite(self)
+            }
+        }
+    };
+}
+
+impl_real!(
+    f64,
+    libm::sqrt,
+    libm::sin,
+    libm::cos,
+    libm::atan2,
+    libm::exp,
+    libm::log,
+    libm::pow,
+    libm::fabs
+);
+impl_real!(
+    f32,
+    libm::sqrtf,
+    libm::sinf,
+    libm::cosf,
+    libm::atan2f,
+    libm::expf,
+    libm::logf,
+    libm::powf,
+    libm::fabsf
+);
+
+#[cfg(test)]
+mod tests {
+    use super::Real;
+
+    #[test]
+    fn f64_functions_match_std() {
+        let x = 0.7_f64;
+        assert!((Real::sin(x) - x.sin()).abs() < 1e-16);
+        assert!((Real::atan2(x, -0.3) - x.atan2(-0.3)).abs() < 1e-15);
+        assert!((Real::powf(x, 2.5) - x.powf(2.5)).abs() < 1e-15);
+        assert!((Real::min(1.0_f64, 2.0) - 1.0).abs() < 1e-300);
+    }
+}
