@@ -3,3 +3,13 @@
 
 #[cfg(feature = "std")]
 extern crate std;
+
+mod arm;
+mod error;
+mod linalg;
+mod params;
+
+pub use arm::{from_polar, invert_jacobian, to_polar, Arm, Elbow, SINGULARITY_TOLERANCE};
+pub use error::{ArmError, Result};
+pub use linalg::{Mat2, Vec2};
+pub use params::{ArmParams, RotorModel};
