@@ -164,7 +164,16 @@ impl<R: Real> Arm<R> {
     /// The inertia matrix B(q) (Eq. 4), kg m².
     #[inline]
     pub fn mass_matrix(&self, q: Vec2<R>) -> Mat2<R> {
-        let hc = self.h * q[1].cos();
+        self.mass_matrix_from_cos(q[1].cos())
+    }
+
+    /// The inertia matrix B (Eq. 4), kg m², from cos q2 (B depends on q2 only).
+    ///
+    /// For callers that already have cos q2, e.g. as c1 c12 + s1 s12 from the sines and
+    /// cosines of forward kinematics, which saves a transcendental call.
+    #[inline]
+    pub fn mass_matrix_from_cos(&self, cos_q2: R) -> Mat2<R> {
+        let hc = self.h * cos_q2;
         let two = R::from_f64(2.0);
         let b12 = self.b12 + hc;
         Mat2::new(self.b11 + two * hc, b12, b12, self.b22)
