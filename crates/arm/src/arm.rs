@@ -283,7 +283,7 @@ impl<R: Real> Arm<R> {
 pub fn invert_jacobian<R: Real>(params: &ArmParams<R>, q: Vec2<R>, j: Mat2<R>) -> Result<Mat2<R>> {
     let det = j.det();
     let tol = R::from_f64(SINGULARITY_TOLERANCE) * params.l1 * params.l2;
-    if !(det.abs() > tol) {
+    if !det.is_finite() || det.abs() <= tol {
         return Err(ArmError::Singular {
             q1: q[0].to_f64(),
             q2: q[1].to_f64(),

@@ -117,7 +117,7 @@ pub fn structured_factors<R: Real>(
         s2 = -s2;
     }
     let det = a.l1 * a.l2 * s2;
-    if !(s2.abs() > R::from_f64(SINGULARITY_TOLERANCE)) {
+    if s2.abs() <= R::from_f64(SINGULARITY_TOLERANCE) {
         return Err(ArmError::Singular {
             q1: 0.0,
             q2: s2.atan2(c2).to_f64(),

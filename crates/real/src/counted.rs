@@ -89,6 +89,8 @@ macro_rules! binop {
         impl $tr for Counted {
             type Output = Counted;
             #[inline]
+            // Counting the operation is itself an addition on the counter.
+            #[allow(clippy::suspicious_arithmetic_impl)]
             fn $m(self, rhs: Counted) -> Counted {
                 bump(|c| c.$field += 1);
                 Counted(self.0 $op rhs.0)
