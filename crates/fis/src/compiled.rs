@@ -1,0 +1,327 @@
+//! The compiled fast path for grid-partitioned trimf systems (the paper's fuzzy maps).
+//!
+//! Method: every input's real line is cut at the trimf vertices into segments; in each
+//! segment only a fixed, precomputed set of MFs can be non-zero (for ordered, overlapping
+//! MFs at most two). An evaluation locates each input's segment by binary search, computes
+//! only the active degrees, and visits only the rule combinations they span, reading the
+//! consequents from a table indexed by the combination (last input varying fastest). With
+//! the rules in grid order the sums run in the same order as in [`Fis::evaluate`], so the two
+//! paths give bit-identical results.
+
+use alloc::vec;
+use alloc::vec::Vec;
+
+use fuzzymap_real::Real;
+
+use crate::error::{FisError, Result};
+use crate::eval::{finish, linear, Firing, NoFirePolicy};
+use crate::mf::trimf;
+use crate::model::{AndMethod, Connection, Consequent, Defuzz, Fis, MembershipFn};
+
+/// Most inputs the compiled path handles.
+pub const MAX_GRID_INPUTS: usize = 8;
+/// Most MFs of one input that may be non-zero at the same x.
+pub const MAX_ACTIVE: usize = 4;
+/// Most rule combinations (size of the consequent table).
+const MAX_COMBINATIONS: usize = 1 << 20;
+
+/// The MFs that may be non-zero in one segment of an input's line.
+#[derive(Debug, Clone, Copy)]
+struct Segment {
+    len: u8,
+    mf: [u16; MAX_ACTIVE],
+}
+
+/// One input of a compiled grid.
+#[derive(Debug, Clone)]
+struct GridInput<R> {
+    /// trimf `[a b c]` of each MF.
+    mfs: Vec<[R; 3]>,
+    /// Sorted distinct vertices; segment j is [breaks[j−1], breaks[j]).
+    breaks: Vec<R>,
+    /// breaks.len() + 1 segments.
+    segments: Vec<Segment>,
+    /// Step of this input's MF index in the combination index.
+    stride: usize,
+}
+
+impl<R: Real> GridInput<R> {
+    fn new(mfs: Vec<[R; 3]>, stride: usize) -> Result<Self> {
+        let mut breaks: Vec<R> = mfs.iter().flat_map(|p| p.iter().copied()).collect();
+        breaks.sort_by(|a, b| a.partial_cmp(b).unwrap_or(core::cmp::Ordering::Equal));
+        breaks.dedup_by(|a, b| a == b);
+        let mut segments = Vec::with_capacity(breaks.len() + 1);
+        for j in 0..=breaks.len() {
+            // The segment [lo, hi): an MF can be non-zero there iff a <= lo and either
+            // c > lo, or c == lo with a right shoulder (b == c, value 1 at x = c).
+            let mut seg = Segment {
+                len: 0,
+                mf: [0; MAX_ACTIVE],
+            };
+            if let Some(&lo) = j.checked_sub(1).and_then(|k| breaks.get(k)) {
+                for (m, &[a, b, c]) in mfs.iter().enumerate() {
+                    if a <= lo && (c > lo || (c == lo && b == c)) {
+                        let slot =
+                            seg.mf
+                                .get_mut(seg.len as usize)
+                                .ok_or(FisError::NotCompilable {
+                                    reason: "more than 4 MFs of one input overlap",
+                                })?;
+                        *slot = u16::try_from(m).map_err(|_| FisError::NotCompilable {
+                            reason: "too many MFs on one input",
+                        })?;
+                        seg.len += 1;
+                    }
+                }
+            }
+            segments.push(seg);
+        }
+        Ok(Self {
+            mfs,
+            breaks,
+            segments,
+            stride,
+        })
+    }
+}
+
+/// A grid-partitioned Sugeno system compiled for fast evaluation.
+///
+/// Applies to: one output; all input MFs trimf; every combination of input MFs present exactly
+/// once as a rule (any order, any consequent code incl. 0 and shared output MFs); AND rules
+/// with `prod` (any connection for one input); all weights 1; constant and/or linear
+/// output MFs; at most [`MAX_GRID_INPUTS`] inputs and [`MAX_ACTIVE`] MFs of an input
+/// overlapping at any x. Gives the same numbers as [`Fis::evaluate`] (bit-identical when the
+/// rules are in grid order, last input varying fastest) and allocates nothing per evaluation.
+#[derive(Debug, Clone)]
+pub struct CompiledGrid<R> {
+    inputs: Vec<GridInput<R>>,
+    /// Per combination: `[c]` (constant mode) or `[p1 … pn r]` (linear mode).
+    table: Vec<R>,
+    /// Coefficients per combination: 1 or n + 1.
+    width: usize,
+    defuzz: Defuzz,
+    midpoint: R,
+    fis: Fis<R>,
+}
+
+fn not_compilable(reason: &'static str) -> FisError {
+    FisError::NotCompilable { reason }
+}
+
+impl<R: Real> CompiledGrid<R> {
+    /// Compiles `fis` (which must be valid and of the form described on the type).
+    ///
+    /// # Errors
+    /// [`Fis::validate`]'s errors, and [`FisError::NotCompilable`] with the reason when the
+    /// system is not of the compiled form (then use [`Fis::evaluate`], or [`crate::Evaluator`]
+    /// which chooses).
+    pub fn compile(fis: &Fis<R>) -> Result<Self> {
+        fis.validate()?;
+        if fis.outputs.len() != 1 {
+            return Err(not_compilable("more than one output"));
+        }
+        let n = fis.inputs.len();
+        if n > MAX_GRID_INPUTS {
+            return Err(not_compilable("more than 8 inputs"));
+        }
+        let mut combos = 1usize;
+        for v in &fis.inputs {
+            if v.terms.is_empty() {
+                return Err(not_compilable("an input without MFs"));
+            }
+            combos = combos
+                .checked_mul(v.terms.len())
+                .filter(|&c| c <= MAX_COMBINATIONS)
+                .ok_or(not_compilable("more than 2^20 rule combinations"))?;
+        }
+        if fis.rules.len() != combos {
+            return Err(not_compilable(
+                "the rules are not the full grid (one per MF combination)",
+            ));
+        }
+        let mut inputs = Vec::with_capacity(n);
+        let mut stride = combos;
+        for v in &fis.inputs {
+            stride /= v.terms.len();
+            let mut mfs = Vec::with_capacity(v.terms.len());
+            for t in &v.terms {
+                match t.mf {
+                    MembershipFn::Trimf(p) => mfs.push(p),
+                    _ => return Err(not_compilable("an input MF that is not trimf")),
+                }
+            }
+            inputs.push(GridInput::new(mfs, stride)?);
+        }
+        let out = &fis.outputs[0];
+        let all_constant = out
+            .terms
+            .iter()
+            .all(|t| matches!(t.consequent, Consequent::Constant(_)));
+        let width = if all_constant { 1 } else { n + 1 };
+        let mut table = vec![R::ZERO; combos * width];
+        let mut seen = vec![false; combos];
+        for rule in &fis.rules {
+            if rule.weight != R::ONE {
+                return Err(not_compilable("a rule weight other than 1"));
+            }
+            if n > 1 && (rule.connection != Connection::And || fis.and_method != AndMethod::Prod) {
+                return Err(not_compilable("a rule that is not AND with prod"));
+            }
+            let mut combo = 0;
+            for (&code, gi) in rule.antecedent.iter().zip(&inputs) {
+                if code <= 0 {
+                    return Err(not_compilable("a NOT or don't-care antecedent"));
+                }
+                combo += (code as usize - 1) * gi.stride;
+            }
+            if core::mem::replace(&mut seen[combo], true) {
+                return Err(not_compilable("two rules with the same antecedent"));
+            }
+            let row = &mut table[combo * width..(combo + 1) * width];
+            let code = rule.consequent.first().copied().unwrap_or(0);
+            if let Some(t) = usize::try_from(code - 1)
+                .ok()
+                .and_then(|c| out.terms.get(c))
+            {
+                match &t.consequent {
+                    Consequent::Constant(c) => row[width - 1] = *c,
+                    Consequent::Linear(p) => row.copy_from_slice(p),
+                }
+            }
+        }
+        Ok(Self {
+            inputs,
+            table,
+            width,
+            defuzz: fis.defuzz,
+            midpoint: fis.output_midpoint(0),
+            fis: fis.clone(),
+        })
+    }
+
+    /// The system this was compiled from.
+    pub fn fis(&self) -> &Fis<R> {
+        &self.fis
+    }
+
+    /// Number of inputs.
+    pub fn num_inputs(&self) -> usize {
+        self.inputs.len()
+    }
+
+    /// Evaluates like [`Fis::evaluate`] (same arguments, units and result), visiting only the
+    /// rules whose MFs are active. A NaN input gives NaN (reported as fired).
+    ///
+    /// # Errors
+    /// Wrong slice lengths; [`FisError::NoRuleFired`] with [`NoFirePolicy::Error`].
+    #[inline]
+    pub fn evaluate(
+        &self,
+        inputs: &[R],
+        outputs: &mut [R],
+        policy: NoFirePolicy,
+    ) -> Result<Firing> {
+        let n = self.inputs.len();
+        if inputs.len() != n {
+            return Err(FisError::InputCount {
+                expected: n,
+                found: inputs.len(),
+            });
+        }
+        let [out] = outputs else {
+            return Err(FisError::OutputCount {
+                expected: 1,
+                found: outputs.len(),
+            });
+        };
+        let mut mu = [[R::ZERO; MAX_ACTIVE]; MAX_GRID_INPUTS];
+        let mut off = [[0usize; MAX_ACTIVE]; MAX_GRID_INPUTS];
+        let mut cnt = [0usize; MAX_GRID_INPUTS];
+        for (i, (gi, &x)) in self.inputs.iter().zip(inputs).enumerate() {
+            if x.partial_cmp(&x).is_none() {
+                *out = R::from_f64(f64::NAN);
+                return Ok(Firing { fired: true });
+            }
+            let j = gi.breaks.partition_point(|b| *b <= x);
+            let seg = gi.segments.get(j).copied().unwrap_or(Segment {
+                len: 0,
+                mf: [0; MAX_ACTIVE],
+            });
+            for &m in &seg.mf[..seg.len as usize] {
+                let Some(&[a, b, c]) = gi.mfs.get(m as usize) else {
+                    continue;
+                };
+                mu[i][cnt[i]] = trimf(x, a, b, c);
+                off[i][cnt[i]] = m as usize * gi.stride;
+                cnt[i] += 1;
+            }
+            if cnt[i] == 0 {
+                return finish(
+                    core::slice::from_mut(out),
+                    R::ZERO,
+                    self.defuzz,
+                    policy,
+                    |_| self.midpoint,
+                );
+            }
+        }
+        let (num, den) = self.accumulate(inputs, &mu, &off, &cnt);
+        *out = num;
+        finish(core::slice::from_mut(out), den, self.defuzz, policy, |_| {
+            self.midpoint
+        })
+    }
+
+    /// Σ w z and Σ w over the active combinations (odometer, last input fastest).
+    #[inline]
+    fn accumulate(
+        &self,
+        x: &[R],
+        mu: &[[R; MAX_ACTIVE]; MAX_GRID_INPUTS],
+        off: &[[usize; MAX_ACTIVE]; MAX_GRID_INPUTS],
+        cnt: &[usize; MAX_GRID_INPUTS],
+    ) -> (R, R) {
+        let n = self.inputs.len();
+        let mut pos = [0usize; MAX_GRID_INPUTS];
+        let mut pw = [R::ONE; MAX_GRID_INPUTS + 1];
+        let mut po = [0usize; MAX_GRID_INPUTS + 1];
+        let (mut num, mut den) = (R::ZERO, R::ZERO);
+        let mut from = 0;
+        loop {
+            for j in from..n {
+                pw[j + 1] = if j == 0 {
+                    mu[0][pos[0]]
+                } else {
+                    pw[j] * mu[j][pos[j]]
+                };
+                po[j + 1] = po[j] + off[j][pos[j]];
+            }
+            let w = pw[n];
+            let o = po[n] * self.width;
+            let z = if self.width == 1 {
+                self.table.get(o).copied().unwrap_or(R::ZERO)
+            } else {
+                self.table
+                    .get(o..o + self.width)
+                    .map_or(R::ZERO, |p| linear(p, x))
+            };
+            den += w;
+            num += w * z;
+            // Advance the odometer.
+            let mut i = n;
+            loop {
+                if i == 0 {
+                    return (num, den);
+                }
+                i -= 1;
+                pos[i] += 1;
+                if pos[i] < cnt[i] {
+                    break;
+                }
+                pos[i] = 0;
+            }
+            from = i;
+        }
+    }
+}

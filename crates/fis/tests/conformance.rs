@@ -1,0 +1,141 @@
+//! Every conformance set evaluates to `expected` within 1e-12 relative to max(1, |expected|),
+//! on the general path and (where it applies) the compiled path, in f64.
+
+use std::path::{Path, PathBuf};
+
+use fuzzymap_fis::{read_fis, CompiledGrid, EvalPath, Evaluator, Fis, NoFirePolicy};
+
+pub(crate) fn data_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/conformance")
+}
+
+/// A set: the system and its rows (inputs, expected outputs).
+pub(crate) struct Set {
+    pub(crate) name: String,
+    pub(crate) fis: Fis<f64>,
+    pub(crate) rows: Vec<(Vec<f64>, Vec<f64>)>,
+}
+
+pub(crate) fn sets() -> Vec<Set> {
+    let mut names: Vec<PathBuf> = std::fs::read_dir(data_dir())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "fis"))
+        .collect();
+    names.sort();
+    assert!(names.len() >= 18, "conformance sets missing");
+    names
+        .into_iter()
+        .map(|p| {
+            let (fis, warnings) = read_fis(&std::fs::read_to_string(&p).unwrap()).unwrap();
+            assert!(warnings.is_empty(), "{p:?}: {warnings:?}");
+            let csv = std::fs::read_to_string(p.with_extension("csv")).unwrap();
+            let mut lines = csv.lines();
+            let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+            let n = fis.inputs.len();
+            let m = fis.outputs.len();
+            assert_eq!(header[n], "expected");
+            if m > 1 {
+                assert_eq!(header[n + 1], "expected_2");
+            }
+            let rows = lines
+                .filter(|l| !l.trim().is_empty())
+                .map(|l| {
+                    let v: Vec<&str> = l.split(',').collect();
+                    let num = |s: &str| s.parse::<f64>().unwrap();
+                    (
+                        v[..n].iter().map(|s| num(s)).collect(),
+                        v[n..n + m].iter().map(|s| num(s)).collect(),
+                    )
+                })
+                .collect();
+            Set {
+                name: p.file_stem().unwrap().to_string_lossy().into_owned(),
+                fis,
+                rows,
+            }
+        })
+        .collect()
+}
+
+fn check(name: &str, path: &str, got: &[f64], want: &[f64], x: &[f64]) {
+    for (g, w) in got.iter().zip(want) {
+        let tol = 1e-12 * w.abs().max(1.0);
+        assert!(
+            (g - w).abs() <= tol,
+            "{name} ({path}) at {x:?}: got {g:?}, expected {w:?}"
+        );
+    }
+}
+
+#[test]
+fn every_set_matches_expected_on_every_path() {
+    let mut compiled_sets = Vec::new();
+    for set in sets() {
+        let m = set.fis.outputs.len();
+        let compiled = CompiledGrid::compile(&set.fis).ok();
+        if compiled.is_some() {
+            compiled_sets.push(set.name.clone());
+        }
+        for (x, want) in &set.rows {
+            let mut y = vec![0.0; m];
+            set.fis.evaluate(x, &mut y, NoFirePolicy::Midpoint).unwrap();
+            check(&set.name, "general", &y, want, x);
+            if let Some(c) = &compiled {
+                let mut yc = vec![0.0; m];
+                c.evaluate(x, &mut yc, NoFirePolicy::Midpoint).unwrap();
+                check(&set.name, "compiled", &yc, want, x);
+                assert_eq!(
+                    yc[0].to_bits(),
+                    y[0].to_bits(),
+                    "{}: compiled and general differ at {x:?}",
+                    set.name
+                );
+            }
+        }
+    }
+    // The trimf grid layouts (the paper's low-cost maps) must take the compiled path.
+    for must in ["t01", "t02", "t09", "t11", "t12"] {
+        assert!(
+            compiled_sets.iter().any(|s| s.starts_with(must)),
+            "{must} not compiled: {compiled_sets:?}"
+        );
+    }
+}
+
+#[test]
+fn evaluator_picks_the_compiled_path_for_trimf_grids_only() {
+    for set in sets() {
+        let ev = Evaluator::new(set.fis.clone()).unwrap();
+        let trimf_grid = set.name.starts_with("t02") || set.name.starts_with("t12");
+        let gbell = set.name.starts_with("t03");
+        if trimf_grid {
+            assert_eq!(ev.path(), EvalPath::Compiled, "{}", set.name);
+        }
+        if gbell {
+            assert_eq!(ev.path(), EvalPath::General, "{}", set.name);
+        }
+    }
+}
+
+#[test]
+fn f32_is_close_to_expected() {
+    for set in sets() {
+        let f = set.fis.cast::<f32>();
+        let m = f.outputs.len();
+        for (x, want) in &set.rows {
+            let x32: Vec<f32> = x.iter().map(|v| *v as f32).collect();
+            let mut y = vec![0.0f32; m];
+            f.evaluate(&x32, &mut y, NoFirePolicy::Midpoint).unwrap();
+            for (g, w) in y.iter().zip(want) {
+                // Rounding the inputs and parameters to f32 moves the output by a few
+                // f32 ulps times the system's sensitivity; the sets' outputs are O(10).
+                assert!(
+                    (f64::from(*g) - w).abs() <= 2e-4 * w.abs().max(1.0),
+                    "{}: f32 {g} vs {w} at {x:?}",
+                    set.name
+                );
+            }
+        }
+    }
+}

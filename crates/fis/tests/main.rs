@@ -1,0 +1,3 @@
+//! Integration tests of fuzzymap-fis (one binary).
+
+mod conformance;
