@@ -3,3 +3,17 @@
 
 #[cfg(feature = "std")]
 extern crate std;
+
+mod error;
+mod full;
+mod mbt;
+mod pd;
+mod posture;
+mod types;
+
+pub use error::{ControlError, Result};
+pub use full::FullModel;
+pub use fuzzymap_arm::{Mat2, Vec2};
+pub use mbt::{PdMbt, PdMbtPaper};
+pub use pd::Pd;
+pub use types::{Controller, Gains, JointState, TaskReference};
