@@ -5,15 +5,20 @@
 extern crate std;
 
 mod error;
+mod fmt;
 mod full;
 mod mbt;
 mod pd;
 mod posture;
+mod structured;
 mod types;
 
 pub use error::{ControlError, Result};
+pub use fmt::{FmtMaps, PdFmt};
 pub use full::FullModel;
 pub use fuzzymap_arm::{Mat2, Vec2};
+pub use fuzzymap_fis::{Evaluator, NoFirePolicy};
 pub use mbt::{PdMbt, PdMbtPaper};
 pub use pd::Pd;
+pub use structured::{PdFmtStructured, StructuredMaps};
 pub use types::{Controller, Gains, JointState, TaskReference};
