@@ -1,1 +1,86 @@
 #![doc = include_str!("../README.md")]
+
+mod data;
+mod error;
+mod figures;
+mod findings;
+mod html;
+mod markdown;
+mod paper;
+mod plot;
+mod tables;
+
+pub use data::{
+    ArmPose, ControllerRun, LoadRow, LoadTable, MapRow, MapSurfaces, MapTable, ReportData,
+    StabilityRow, Surface, TimeSeries, TrajectoryFigure, WindowMetrics,
+};
+pub use error::{ReportError, Result};
+pub use figures::{figures, Figure};
+pub use html::escape;
+pub use paper::{paper_map_error, paper_map_errors, paper_tracking, PaperTracking, PAPER_TRACKING};
+pub use tables::Table;
+
+/// The rendered report.
+#[derive(Debug, Clone)]
+pub struct Report {
+    /// `report.html`: self-contained (inline CSS and SVG, no URL).
+    pub html: String,
+    /// `report.md`: the same tables and comparison in Markdown.
+    pub markdown: String,
+    /// The README's results table (Markdown): RMS and variance of each controller beside the
+    /// paper's.
+    pub results_markdown: String,
+    /// The figures (their SVGs are also inlined in `html`).
+    pub figures: Vec<Figure>,
+}
+
+/// Draws the figures and renders the HTML and Markdown reports of `data`.
+///
+/// Figures whose data is absent (e.g. no surfaces) are left out; tables are always present.
+///
+/// # Errors
+/// [`ReportError::BadData`] for inconsistent surface grids, [`ReportError::Draw`] if plotters
+/// fails.
+///
+/// # Example
+/// ```
+/// let data = fuzzymap_report::ReportData {
+///     title: "empty".into(),
+///     ..Default::default()
+/// };
+/// let report = fuzzymap_report::render(&data)?;
+/// assert!(report.html.starts_with("<!DOCTYPE html>"));
+/// # Ok::<(), fuzzymap_report::ReportError>(())
+/// ```
+pub fn render(data: &ReportData) -> Result<Report> {
+    let figures = figures::figures(data)?;
+    let tracking = [
+        tables::tracking(&data.controllers),
+        tables::torques(&data.controllers),
+    ];
+    let maps: Vec<Table> = data.maps.iter().map(tables::map_table).collect();
+    let stability = tables::stability(data);
+    let load = tables::load(data);
+    let settings = tables::settings(data);
+    let findings = findings::findings(data);
+    let parts = html::Parts {
+        data,
+        figures: &figures,
+        tracking: &tracking,
+        maps: &maps,
+        stability: &stability,
+        load: load.as_ref(),
+        settings: &settings,
+        findings: &findings,
+    };
+    let html = html::render(&parts);
+    let markdown = markdown::render(&parts);
+    let mut results_markdown = String::new();
+    markdown::table(&mut results_markdown, &tables::results(&data.controllers));
+    Ok(Report {
+        html,
+        markdown,
+        results_markdown,
+        figures,
+    })
+}

@@ -1,0 +1,4 @@
+//! Integration tests of fuzzymap-report (one binary).
+
+mod report;
+mod synthetic;
