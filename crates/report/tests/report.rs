@@ -106,7 +106,7 @@ fn bad_grids_are_refused() {
 #[test]
 fn data_serialises() {
     let d = synthetic::data();
-    let v = serde_json::to_value(&d.controllers[0].whole).unwrap();
+    let v = serde_json::to_value(d.controllers[0].whole).unwrap();
     for k in [
         "rms_error_m",
         "variance_m2",

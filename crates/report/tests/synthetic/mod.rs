@@ -147,15 +147,15 @@ fn run(name: &str, label: &str, gain: f64) -> ControllerRun {
 fn map_setup(setup: &str, label: &str, jt: bool, err: f64) -> (MapTable, MapSurfaces) {
     let mut rows = Vec::new();
     let mut elements = Vec::new();
-    for k in 0..4 {
+    for (k, name) in NAMES.iter().enumerate() {
         let ex = exact(k, jt);
         let mut mapped = ex.clone();
         for (i, z) in mapped.z.iter_mut().enumerate() {
             *z += err * ((i as f64) * 0.37).sin();
         }
-        mapped.title = NAMES[k].into();
+        mapped.title = (*name).into();
         rows.push(MapRow {
-            element: NAMES[k].into(),
+            element: (*name).into(),
             inputs: if jt { "angle" } else { "angle and radius" }.into(),
             mfs: if jt { "3" } else { "[3 3]" }.into(),
             input_mf: "trimf".into(),
