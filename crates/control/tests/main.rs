@@ -1,0 +1,8 @@
+//! Integration tests of fuzzymap-control (one binary, one module per topic).
+
+mod alloc_free;
+mod common;
+mod errors;
+mod fmt_maps;
+mod laws;
+mod tracking;
