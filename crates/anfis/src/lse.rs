@@ -1,0 +1,235 @@
+//! MATLAB's consequent estimate: ridge least squares, solved stably without allocation.
+
+use nalgebra::{Cholesky, DMatrix, DVector};
+
+use crate::error::{AnfisError, Result};
+
+/// MATLAB's ridge weight λ: its recursive LSE starts from S = γ I with γ = 1e6, which is
+/// exactly min ‖A p − y‖² + ‖p‖²/γ (spec §4, step 1).
+pub const RIDGE_LAMBDA: f64 = 1e-6;
+
+/// How the consequent least-squares problem of each hybrid epoch is solved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Lse {
+    /// [`RidgeSolver::solve`]: Cholesky of AᵀA + λI with one refinement step; accurate to
+    /// rounding, fast, no allocation.
+    #[default]
+    Ridge,
+    /// [`RidgeSolver::solve_recursive`]: MATLAB's recursive least squares row by row, with
+    /// its rounding behaviour (slower: 4·m·N² flops per epoch).
+    Recursive,
+}
+
+/// Solves MATLAB's consequent problem min ‖A p − y‖² + λ ‖p‖², λ = [`RIDGE_LAMBDA`].
+///
+/// Method: the lower triangle of G = AᵀA + λI is accumulated from the rows of A (four rows
+/// per pass), factored by nalgebra's in-place Cholesky, and the solution is improved by one
+/// step of iterative refinement whose residual r = y − A p is computed from A itself
+/// (corrected semi-normal equations). The ridge bounds κ(G) ≤ 1 + σ_max(A)²/λ, so G is
+/// always numerically positive definite for data of order 1, and the refinement step
+/// recovers the accuracy that forming AᵀA loses, to the level of a QR solve of the
+/// augmented system [A; √λ I] (checked by a property test). QR of the augmented matrix would
+/// cost 2(m + N)N² flops per epoch against mN² here (N²/2 for the triangle), and nalgebra's
+/// dense products allocate packing buffers; this solver allocates nothing after
+/// [`RidgeSolver::new`].
+///
+/// # Example
+/// ```
+/// use fuzzymap_anfis::RidgeSolver;
+/// // y = 2x + 1 on three points, columns [x, 1].
+/// let a = [0.0, 1.0, 1.0, 1.0, 2.0, 1.0];
+/// let y = [1.0, 3.0, 5.0];
+/// let mut p = [0.0; 2];
+/// RidgeSolver::new(2).solve(&a, &y, &mut p)?;
+/// assert!((p[0] - 2.0).abs() < 1e-5 && (p[1] - 1.0).abs() < 1e-5);
+/// # Ok::<(), fuzzymap_anfis::AnfisError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct RidgeSolver {
+    n: usize,
+    g: Option<DMatrix<f64>>,
+    rhs: DVector<f64>,
+    dp: DVector<f64>,
+    r: Vec<f64>,
+}
+
+impl RidgeSolver {
+    /// A solver for N = `n_params` unknowns.
+    pub fn new(n_params: usize) -> Self {
+        Self {
+            n: n_params,
+            g: Some(DMatrix::zeros(n_params, n_params)),
+            rhs: DVector::zeros(n_params),
+            dp: DVector::zeros(n_params),
+            r: Vec::new(),
+        }
+    }
+
+    /// MATLAB's own algorithm: recursive least squares over the rows of A in order, from
+    /// S = 10⁶ I and p = 0, no forgetting, each row k as MATLAB's C learner computes it:
+    /// s = S a_k, t = a_kᵀ S, S ← S − s t / (1 + a_kᵀ s), p ← p + S a_k (y_k − a_kᵀ p).
+    /// In exact arithmetic this is the ridge problem of [`RidgeSolver::solve`]; in floating
+    /// point its rounding error is about 10⁻¹⁰ relative, which on problems with a symmetric
+    /// saddle (sinc) decides where training goes once the step size has grown. Costs 4·m·N²
+    /// flops against m·N²/2; allocates nothing after the first call.
+    ///
+    /// # Errors
+    /// [`AnfisError::DataShape`] if the slice lengths disagree; [`AnfisError::LeastSquares`]
+    /// if the estimate is not finite.
+    pub fn solve_recursive(&mut self, a: &[f64], y: &[f64], p: &mut [f64]) -> Result<()> {
+        let (n, m) = (self.n, y.len());
+        if a.len() != m * n || p.len() != n {
+            return Err(AnfisError::DataShape {
+                values: a.len(),
+                n_inputs: n,
+                targets: m,
+            });
+        }
+        let mut s = self.g.take().unwrap_or_else(|| DMatrix::zeros(n, n));
+        s.fill(0.0);
+        for j in 0..n {
+            s[(j, j)] = 1.0 / RIDGE_LAMBDA;
+        }
+        p.fill(0.0);
+        let (sa, ta) = (self.rhs.as_mut_slice(), self.dp.as_mut_slice());
+        for (row, &yk) in a.chunks_exact(n).zip(y) {
+            let sm = s.as_mut_slice(); // column-major: S[(i, j)] = sm[j n + i]
+            sa.fill(0.0);
+            for (j, &aj) in row.iter().enumerate() {
+                let col = &sm[j * n..(j + 1) * n];
+                for (v, &sij) in sa.iter_mut().zip(col) {
+                    *v += sij * aj;
+                }
+            }
+            for (j, t) in ta.iter_mut().enumerate() {
+                *t = dot(row, &sm[j * n..(j + 1) * n]);
+            }
+            let denom = 1.0 + dot(row, sa);
+            for (j, &tj) in ta.iter().enumerate() {
+                let col = &mut sm[j * n..(j + 1) * n];
+                for (sij, &si) in col.iter_mut().zip(sa.iter()) {
+                    *sij -= si * tj / denom;
+                }
+            }
+            let err = yk - dot(row, p);
+            sa.fill(0.0);
+            for (j, &aj) in row.iter().enumerate() {
+                let col = &sm[j * n..(j + 1) * n];
+                for (v, &sij) in sa.iter_mut().zip(col) {
+                    *v += sij * aj;
+                }
+            }
+            for (pj, &v) in p.iter_mut().zip(sa.iter()) {
+                *pj += v * err;
+            }
+        }
+        self.g = Some(s);
+        if p.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(AnfisError::LeastSquares { epoch: 0 })
+        }
+    }
+
+    /// Solves for `p` given A (`y.len()` rows × N columns, row-major) and `y`.
+    ///
+    /// Allocates only when the number of rows grows beyond any earlier call.
+    ///
+    /// # Errors
+    /// [`AnfisError::LeastSquares`] (with `epoch: 0`) if G is not numerically positive
+    /// definite (data many orders of magnitude from 1); [`AnfisError::DataShape`] if the
+    /// slice lengths disagree.
+    pub fn solve(&mut self, a: &[f64], y: &[f64], p: &mut [f64]) -> Result<()> {
+        let (n, m) = (self.n, y.len());
+        if a.len() != m * n || p.len() != n {
+            return Err(AnfisError::DataShape {
+                values: a.len(),
+                n_inputs: n,
+                targets: m,
+            });
+        }
+        if self.r.len() < m {
+            self.r.resize(m, 0.0);
+        }
+        let mut g = self.g.take().unwrap_or_else(|| DMatrix::zeros(n, n));
+        normal_lower(a, n, g.as_mut_slice());
+        for j in 0..n {
+            g[(j, j)] += RIDGE_LAMBDA;
+        }
+        tr_mul_vec(a, n, y, self.rhs.as_mut_slice());
+        let chol = Cholesky::new(g).ok_or(AnfisError::LeastSquares { epoch: 0 })?;
+        chol.solve_mut(&mut self.rhs);
+        p.copy_from_slice(self.rhs.as_slice());
+        // One refinement step: dp = G⁻¹ (Aᵀ (y − A p) − λ p).
+        let r = &mut self.r[..m];
+        for (k, rk) in r.iter_mut().enumerate() {
+            *rk = y[k] - dot(&a[k * n..(k + 1) * n], p);
+        }
+        tr_mul_vec(a, n, r, self.dp.as_mut_slice());
+        for (d, &pj) in self.dp.iter_mut().zip(p.iter()) {
+            *d -= RIDGE_LAMBDA * pj;
+        }
+        chol.solve_mut(&mut self.dp);
+        for (pj, d) in p.iter_mut().zip(self.dp.iter()) {
+            *pj += d;
+        }
+        self.g = Some(chol.unpack_dirty());
+        if p.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(AnfisError::LeastSquares { epoch: 0 })
+        }
+    }
+}
+
+/// Lower triangle of AᵀA into column-major `g` (N × N), A row-major with N columns.
+fn normal_lower(a: &[f64], n: usize, g: &mut [f64]) {
+    g.fill(0.0);
+    let mut rows = a.chunks_exact(4 * n);
+    for block in rows.by_ref() {
+        let (r0, rest) = block.split_at(n);
+        let (r1, rest) = rest.split_at(n);
+        let (r2, r3) = rest.split_at(n);
+        for q in 0..n {
+            let (c0, c1, c2, c3) = (r0[q], r1[q], r2[q], r3[q]);
+            let col = &mut g[q * n + q..(q + 1) * n];
+            let it = col
+                .iter_mut()
+                .zip(&r0[q..])
+                .zip(&r1[q..])
+                .zip(&r2[q..])
+                .zip(&r3[q..]);
+            for ((((gp, a0), a1), a2), a3) in it {
+                *gp += c0 * a0 + c1 * a1 + c2 * a2 + c3 * a3;
+            }
+        }
+    }
+    for row in rows.remainder().chunks_exact(n) {
+        for q in 0..n {
+            let c = row[q];
+            if c == 0.0 {
+                continue;
+            }
+            let col = &mut g[q * n + q..(q + 1) * n];
+            for (gp, ap) in col.iter_mut().zip(&row[q..]) {
+                *gp += c * ap;
+            }
+        }
+    }
+}
+
+/// out = Aᵀ v, A row-major with N columns.
+fn tr_mul_vec(a: &[f64], n: usize, v: &[f64], out: &mut [f64]) {
+    out.fill(0.0);
+    for (row, &vk) in a.chunks_exact(n).zip(v) {
+        for (o, &x) in out.iter_mut().zip(row) {
+            *o += vk * x;
+        }
+    }
+}
+
+/// Σ a_i b_i.
+#[inline]
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
