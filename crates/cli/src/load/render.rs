@@ -1,0 +1,215 @@
+//! The load table as text, as JSON (`fuzzymap bench --json`) and as the report's hook type.
+
+use std::fmt::Write as _;
+
+use fuzzymap_real::OpCounts;
+use serde_json::{json, Map, Value};
+
+use super::cost::{CostModel, COST_MODELS};
+use super::setup::Kind;
+use super::{LoadRow, LoadTable};
+
+/// The goal of issue 6: every step at most this long on this machine, ns.
+pub(crate) const GOAL_NS: f64 = 100.0;
+
+fn counts_json(c: &OpCounts) -> Map<String, Value> {
+    let mut m = Map::new();
+    m.insert("flops".into(), json!(c.flops()));
+    m.insert("additions".into(), json!(c.additions));
+    m.insert("multiplications".into(), json!(c.multiplications));
+    m.insert("divisions".into(), json!(c.divisions));
+    m.insert("sqrts".into(), json!(c.sqrts));
+    m.insert("transcendentals".into(), json!(c.transcendentals));
+    m.insert("comparisons".into(), json!(c.comparisons));
+    m
+}
+
+impl LoadTable {
+    /// ns_f64 of `row` over the careful PD+MBT's.
+    pub(crate) fn time_ratio(&self, row: &LoadRow) -> Option<f64> {
+        self.baseline().map(|b| row.ns_f64 / b.ns_f64)
+    }
+
+    /// Estimated cycles of `row` over the careful PD+MBT's on cost model `m`.
+    pub(crate) fn cycle_ratio(&self, row: &LoadRow, m: &CostModel) -> Option<f64> {
+        self.baseline()
+            .map(|b| m.cycles(&row.counts) / m.cycles(&b.counts))
+    }
+
+    /// `{"controllers": {"pd": {"ns_per_step": …, "flops": …, …}, …}}`.
+    ///
+    /// Per controller: `ns_per_step` (f64, median), `ns_per_step_f32`, the counts (`flops`,
+    /// `additions`, `multiplications`, `divisions`, `sqrts`, `transcendentals`,
+    /// `comparisons`: per-kind maxima over the count samples), `flops_mean`,
+    /// `ratio_to_mbt` (time), `map_ops` (operations inside the fuzzy maps, FMT laws) and
+    /// `estimate_us` (µs per step on each assumed embedded core).
+    pub(crate) fn to_json(&self) -> Value {
+        let mut controllers = Map::new();
+        for row in &self.rows {
+            let mut m = Map::new();
+            m.insert("ns_per_step".into(), json!(row.ns_f64));
+            m.insert("ns_per_step_f32".into(), json!(row.ns_f32));
+            m.extend(counts_json(&row.counts));
+            m.insert("flops_mean".into(), json!(row.flops_mean));
+            m.insert("ratio_to_mbt".into(), json!(self.time_ratio(row)));
+            if let Some(mc) = &row.map_counts {
+                m.insert("map_ops".into(), Value::Object(counts_json(mc)));
+            }
+            let est: Map<String, Value> = COST_MODELS
+                .iter()
+                .map(|c| (c.key.to_string(), json!(c.micros(&row.counts))))
+                .collect();
+            m.insert("estimate_us".into(), Value::Object(est));
+            controllers.insert(row.kind.key().into(), Value::Object(m));
+        }
+        json!({ "controllers": controllers })
+    }
+
+    /// The human-readable table, the embedded estimates, their assumptions and the verdict
+    /// on the paper's claim.
+    pub(crate) fn to_text(&self) -> String {
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            "Computational load of one controller step ({})\n",
+            self.method
+        );
+        let _ = writeln!(
+            s,
+            "{:<22} {:>8} {:>8} {:>6} | {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>5} | {:>9}",
+            "controller",
+            "ns f64",
+            "ns f32",
+            "×MBT",
+            "flops",
+            "add",
+            "mul",
+            "div",
+            "sqrt",
+            "trans",
+            "cmp",
+            "map flops"
+        );
+        for r in &self.rows {
+            let c = &r.counts;
+            let _ = writeln!(
+                s,
+                "{:<22} {:>8.1} {:>8.1} {:>6.2} | {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>5} | {:>9}",
+                r.kind.label(),
+                r.ns_f64,
+                r.ns_f32,
+                self.time_ratio(r).unwrap_or(f64::NAN),
+                c.flops(),
+                c.additions,
+                c.multiplications,
+                c.divisions,
+                c.sqrts,
+                c.transcendentals,
+                c.comparisons,
+                r.map_counts
+                    .map_or_else(|| "–".to_string(), |m| m.flops().to_string()),
+            );
+        }
+        let _ = writeln!(s, "\nEstimated µs per step on embedded cores (counts × assumed cycles; ×MBT in brackets):");
+        for m in &COST_MODELS {
+            let _ = writeln!(s, "  {}", m.name);
+            let _ = writeln!(
+                s,
+                "    assumed cycles: add {}, mul {}, div {}, sqrt {}, transcendental {}, compare {} ({})",
+                m.add, m.mul, m.div, m.sqrt, m.transcendental, m.compare, m.basis
+            );
+            let line: Vec<String> = self
+                .rows
+                .iter()
+                .map(|r| {
+                    format!(
+                        "{} {:.1} ({:.2})",
+                        r.kind.key(),
+                        m.micros(&r.counts),
+                        self.cycle_ratio(r, m).unwrap_or(f64::NAN)
+                    )
+                })
+                .collect();
+            let _ = writeln!(s, "    {}", line.join(", "));
+        }
+        s.push('\n');
+        for line in self.verdict() {
+            let _ = writeln!(s, "{line}");
+        }
+        s
+    }
+
+    /// What the numbers say about issue 6's goals and the paper's claim, one sentence each.
+    pub(crate) fn verdict(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        let slowest = self
+            .rows
+            .iter()
+            .max_by(|a, b| a.ns_f64.max(a.ns_f32).total_cmp(&b.ns_f64.max(b.ns_f32)));
+        if let Some(w) = slowest {
+            let worst = w.ns_f64.max(w.ns_f32);
+            out.push(format!(
+                "Goal every step ≤ {GOAL_NS} ns: {} (slowest: {} at {worst:.1} ns).",
+                if worst <= GOAL_NS { "met" } else { "NOT met" },
+                w.kind.label()
+            ));
+        }
+        let Some(b) = self.baseline() else {
+            return out;
+        };
+        for kind in [Kind::FmtLowcost, Kind::FmtStructured, Kind::FmtAccurate] {
+            let Some(r) = self.row(kind) else { continue };
+            let m0 = &COST_MODELS[0];
+            out.push(format!(
+                "{} vs careful PD+MBT: {:.1} vs {:.1} ns in f64 ({}), {:.1} vs {:.1} ns in f32, \
+                 {} vs {} flops, {} vs {} transcendentals, {:.2}× the estimated soft-float cycles.",
+                r.kind.label(),
+                r.ns_f64,
+                b.ns_f64,
+                if r.ns_f64 < b.ns_f64 {
+                    "cheaper"
+                } else {
+                    "NOT cheaper"
+                },
+                r.ns_f32,
+                b.ns_f32,
+                r.counts.flops(),
+                b.counts.flops(),
+                r.counts.transcendentals,
+                b.counts.transcendentals,
+                self.cycle_ratio(r, m0).unwrap_or(f64::NAN),
+            ));
+        }
+        out
+    }
+
+    /// The table in the report's hook type ([`fuzzymap_report::LoadTable`]).
+    // The API for `fuzzymap reproduce`'s "computational load" section.
+    #[allow(dead_code)]
+    pub(crate) fn to_report(&self) -> fuzzymap_report::LoadTable {
+        let m0 = &COST_MODELS[0];
+        fuzzymap_report::LoadTable {
+            method: self.method.clone(),
+            rows: self
+                .rows
+                .iter()
+                .map(|r| fuzzymap_report::LoadRow {
+                    controller: r.kind.label().to_string(),
+                    ns_per_step: r.ns_f64,
+                    flops: Some(r.counts.flops()),
+                    remark: format!(
+                        "f32 {:.1} ns; vs PD+MBT: {:.2}× time; div {}, sqrt {}, trans {}, cmp {}; \
+                         est. {:.0} µs on a 48 MHz M0 without FPU",
+                        r.ns_f32,
+                        self.time_ratio(r).unwrap_or(f64::NAN),
+                        r.counts.divisions,
+                        r.counts.sqrts,
+                        r.counts.transcendentals,
+                        r.counts.comparisons,
+                        m0.micros(&r.counts),
+                    ),
+                })
+                .collect(),
+        }
+    }
+}
