@@ -222,11 +222,7 @@ impl SetupConfig {
         let names = kind.element_names();
         for name in self.elements.keys() {
             if !names.contains(&name.as_str()) {
-                return Err(bad(
-                    "elements",
-                    name.clone(),
-                    kind.element_names_text(),
-                ));
+                return Err(bad("elements", name.clone(), kind.element_names_text()));
             }
         }
         for name in names {
@@ -363,8 +359,13 @@ impl DomainConfig {
 /// | `bjinv_lowcost` | Table 5 | angle, radius | [3 2] (11), [2 2] | trimf | constant | B J⁻¹ |
 /// | `structured` | – | radius | 4 | trimf | linear | kt21 kt22 bk11 bk12 bk21 bk22 |
 ///
-/// All train in `editor` mode (as the paper) with step size 0.01; epochs in
-/// [`MappingConfig::default`].
+/// All train with command-line `anfis` (hybrid learning, adaptive step size from 0.01) for
+/// [`DEFAULT_EPOCHS`] epochs, keeping the checking-best system. The paper used the ANFIS
+/// Editor (`algorithm = "editor"`): its fixed step of 0.01 stalls once a step of that length
+/// no longer lowers the error, which leaves the B J⁻¹ maps up to 3 times less accurate here.
+/// The structured setup uses 4 trimf with linear outputs: with the compiled evaluator a trimf
+/// map evaluates 2 rules whatever the number of MFs, and 4 MFs bring every factor within
+/// 1.5 % of its range (3 gbellmf reach the same accuracy at 1.5× the flops plus exponentials).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "raw::MappingToml")]
 pub struct MappingConfig {
@@ -382,6 +383,11 @@ pub struct MappingConfig {
     pub structured: SetupConfig,
 }
 
+/// Training epochs of every default setup (all five train in well under a second).
+pub const DEFAULT_EPOCHS: usize = 300;
+
+const EPOCHS: usize = DEFAULT_EPOCHS;
+
 fn setup(
     inputs: &[InputVar],
     mfs: &[usize],
@@ -394,7 +400,7 @@ fn setup(
         mfs: mfs.to_vec(),
         mf_type,
         output_type,
-        algorithm: Algorithm::Editor,
+        algorithm: Algorithm::Anfis,
         epochs,
         step_size: 0.01,
         elements: BTreeMap::new(),
@@ -406,7 +412,7 @@ impl Default for MappingConfig {
         use InputVar::{Angle, Radius};
         use MfShape::{Gbellmf, Trimf};
         use OutputShape::{Constant, Linear};
-        let mut lowcost = setup(&[Angle, Radius], &[2, 2], Trimf, Constant, 50);
+        let mut lowcost = setup(&[Angle, Radius], &[2, 2], Trimf, Constant, EPOCHS);
         lowcost.elements.insert(
             "11".into(),
             ElementOverride {
@@ -416,11 +422,11 @@ impl Default for MappingConfig {
         );
         MappingConfig {
             domain: DomainConfig::default(),
-            jt: setup(&[Angle], &[3], Trimf, Constant, 50),
-            jt_2d: setup(&[Angle, Radius], &[3, 2], Trimf, Constant, 50),
-            bjinv_accurate: setup(&[Angle, Radius], &[3, 3], Gbellmf, Linear, 50),
+            jt: setup(&[Angle], &[3], Trimf, Constant, EPOCHS),
+            jt_2d: setup(&[Angle, Radius], &[3, 2], Trimf, Constant, EPOCHS),
+            bjinv_accurate: setup(&[Angle, Radius], &[3, 3], Gbellmf, Linear, EPOCHS),
             bjinv_lowcost: lowcost,
-            structured: setup(&[Radius], &[4], Trimf, Linear, 50),
+            structured: setup(&[Radius], &[4], Trimf, Linear, EPOCHS),
         }
     }
 }

@@ -199,7 +199,10 @@ mod tests {
             .unwrap();
         let jt = arm.jacobian(q).transpose();
         let bj = arm.b_jinv(q).unwrap();
-        for (name, (r, c)) in MATRIX_ELEMENTS.iter().map(|n| (*n, element_index(n).unwrap())) {
+        for (name, (r, c)) in MATRIX_ELEMENTS
+            .iter()
+            .map(|n| (*n, element_index(n).unwrap()))
+        {
             assert_abs_diff_eq!(e.element(SetupKind::Jt, name).unwrap(), jt.at(r, c));
             assert_abs_diff_eq!(e.element(SetupKind::BJinv, name).unwrap(), bj.at(r, c));
         }

@@ -78,7 +78,11 @@ impl ElementMap {
     ///
     /// # Errors
     /// [`fuzzymap_fis::FisError`] from the evaluator (not expected for a validated system).
-    pub fn eval(&self, angle: f64, radius: f64) -> core::result::Result<MapValue, fuzzymap_fis::FisError> {
+    pub fn eval(
+        &self,
+        angle: f64,
+        radius: f64,
+    ) -> core::result::Result<MapValue, fuzzymap_fis::FisError> {
         let mut x = [0.0; 2];
         for (slot, v) in x.iter_mut().zip(&self.inputs) {
             *slot = match v {

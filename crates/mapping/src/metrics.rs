@@ -128,16 +128,21 @@ impl Acc {
 ///
 /// # Errors
 /// [`MappingError::Fis`] when a map cannot be evaluated.
-pub fn element_errors(setup: &TrainedSetup, grid: &ExactGrid) -> Result<BTreeMap<String, ErrorStats>> {
+pub fn element_errors(
+    setup: &TrainedSetup,
+    grid: &ExactGrid,
+) -> Result<BTreeMap<String, ErrorStats>> {
     let mut out = BTreeMap::new();
     for map in &setup.maps {
         let mut acc = Acc::new();
         for p in &grid.points {
-            let v = map.eval(p.angle, p.radius).map_err(|source| MappingError::Fis {
-                setup: setup.name.clone(),
-                element: map.name.clone(),
-                source,
-            })?;
+            let v = map
+                .eval(p.angle, p.radius)
+                .map_err(|source| MappingError::Fis {
+                    setup: setup.name.clone(),
+                    element: map.name.clone(),
+                    source,
+                })?;
             let exact = p.element(setup.kind, &map.name).unwrap_or(f64::NAN);
             acc.push(v.value, exact, (p.angle, p.radius), v.fired);
         }

@@ -126,7 +126,11 @@ fn param_count(fis: &Fis<f64>) -> usize {
 fn layout(map: &ElementMap) -> (String, String, String, String) {
     let fis = map.fis();
     let inputs: Vec<&str> = map.inputs.iter().map(|v| v.as_str()).collect();
-    let mfs: Vec<String> = fis.inputs.iter().map(|v| v.terms.len().to_string()).collect();
+    let mfs: Vec<String> = fis
+        .inputs
+        .iter()
+        .map(|v| v.terms.len().to_string())
+        .collect();
     let mf_type = fis
         .inputs
         .first()
@@ -211,7 +215,14 @@ impl MappingReport {
         let cost_points = domain.train_grid();
         let mut setups = Vec::new();
         for s in &maps.setups {
-            setups.push(setup_report(arm, domain, s, &grid, &cost_points, trajectory)?);
+            setups.push(setup_report(
+                arm,
+                domain,
+                s,
+                &grid,
+                &cost_points,
+                trajectory,
+            )?);
         }
         Ok(MappingReport {
             setups,
@@ -316,7 +327,16 @@ impl MappingReport {
             let _ = writeln!(
                 t,
                 "  {:<6} {:<13} {:<6} {:<8} {:<9} {:>11} {:>11} {:>9} {:>9} {:>7}",
-                "elem", "inputs", "MFs", "MF", "output", "max_abs", "rms", "max_rel", "rms_rel", "paper"
+                "elem",
+                "inputs",
+                "MFs",
+                "MF",
+                "output",
+                "max_abs",
+                "rms",
+                "max_rel",
+                "rms_rel",
+                "paper"
             );
             for name in &s.order {
                 let (Some(e), Some(l)) = (s.errors.get(name), s.layout.get(name)) else {
@@ -365,7 +385,10 @@ impl MappingReport {
             "Stability preconditions (section 4): min eig of sym(I + Psi) must be > 0"
         );
         for s in &self.setups {
-            for (what, ms) in [("domain", &s.margins), ("trajectory", &s.trajectory_margins)] {
+            for (what, ms) in [
+                ("domain", &s.margins),
+                ("trajectory", &s.trajectory_margins),
+            ] {
                 for m in ms {
                     let _ = writeln!(
                         t,

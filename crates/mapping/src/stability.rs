@@ -44,7 +44,12 @@ impl Margin {
 ///
 /// # Errors
 /// [`MappingError::SingularExact`] when the exact matrix is singular.
-pub fn i_plus_psi(exact: &Mat2<f64>, mapped: &Mat2<f64>, at: Polar, m: Matrix) -> Result<Mat2<f64>> {
+pub fn i_plus_psi(
+    exact: &Mat2<f64>,
+    mapped: &Mat2<f64>,
+    at: Polar,
+    m: Matrix,
+) -> Result<Mat2<f64>> {
     let inv = exact.inverse().ok_or(MappingError::SingularExact {
         matrix: match m {
             Matrix::Jt => "Jᵀ",

@@ -121,9 +121,10 @@ fn dataset(
 /// Trains the map of one element of a setup.
 ///
 /// The initial system is MATLAB's grid partition (`genfis1`) of the training data; ANFIS
-/// hybrid learning then runs with checking data on the offset grid. In `editor` mode the map
-/// is the checking-best system of the last GUI epoch (what the ANFIS Editor returns with
-/// checking data loaded); in `anfis` mode the training-best system (command-line `anfis`).
+/// hybrid learning then runs with checking data on the offset grid, and the map is the
+/// checking-best system (MATLAB's `chkFis`; in `editor` mode the checking-best of the last GUI
+/// epoch, which is what the ANFIS Editor returns with checking data loaded). The training-best
+/// system overfits the steep region near the outer radius, where B J⁻¹ grows like 1/sin q2.
 /// Inputs are renamed `angle`/`radius`, the output after the element, the system
 /// `<setup>_<element>`.
 ///
@@ -147,12 +148,26 @@ pub fn train_element(
         MappingError::Anfis { source, .. } => wrap(source),
         other => other,
     };
-    let trn = dataset(arm, domain, kind, element, &s.inputs, &points(domain, kind, false))
-        .map_err(relabel)?;
-    let chk = dataset(arm, domain, kind, element, &s.inputs, &points(domain, kind, true))
-        .map_err(relabel)?;
-    let init = genfis_grid(&trn, &s.mfs, mf_type(s.mf_type), output_type(s.output_type))
-        .map_err(wrap)?;
+    let trn = dataset(
+        arm,
+        domain,
+        kind,
+        element,
+        &s.inputs,
+        &points(domain, kind, false),
+    )
+    .map_err(relabel)?;
+    let chk = dataset(
+        arm,
+        domain,
+        kind,
+        element,
+        &s.inputs,
+        &points(domain, kind, true),
+    )
+    .map_err(relabel)?;
+    let init =
+        genfis_grid(&trn, &s.mfs, mf_type(s.mf_type), output_type(s.output_type)).map_err(wrap)?;
     let options = AnfisOptions {
         epochs: s.epochs,
         initial_step: s.step_size,
@@ -161,10 +176,7 @@ pub fn train_element(
         ..AnfisOptions::default()
     };
     let t = train(&init, &trn, Some(&chk), &options, &mut ()).map_err(wrap)?;
-    let mut fis: Fis<f64> = match (s.algorithm, t.check_fis) {
-        (Algorithm::Editor, Some(c)) => c,
-        _ => t.fis,
-    };
+    let mut fis: Fis<f64> = t.check_fis.unwrap_or(t.fis);
     fis.name = format!("{setup}_{element}");
     for (var, v) in fis.inputs.iter_mut().zip(&s.inputs) {
         var.name = v.as_str().to_string();
