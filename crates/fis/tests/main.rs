@@ -1,3 +1,4 @@
 //! Integration tests of fuzzymap-fis (one binary).
 
 mod conformance;
+mod reader;

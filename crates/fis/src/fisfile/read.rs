@@ -327,7 +327,7 @@ fn mf_entries<'a>(sec: &Section<'a>) -> Result<Vec<Entry<'a>>, FisError> {
                 None => {
                     return Err(FisError::CountMismatch {
                         line: num.line,
-                        key: format!("NumMFs in {}", sec.header.text),
+                        key: format!("{} NumMFs", sec.header.text),
                         declared: n,
                         found: idx.max(found),
                     })
@@ -338,11 +338,9 @@ fn mf_entries<'a>(sec: &Section<'a>) -> Result<Vec<Entry<'a>>, FisError> {
     mfs.into_iter()
         .enumerate()
         .map(|(i, m)| {
-            m.ok_or_else(|| FisError::CountMismatch {
+            m.ok_or_else(|| FisError::Missing {
                 line: num.line,
-                key: format!("NumMFs in {} (MF{} missing)", sec.header.text, i + 1),
-                declared: n,
-                found,
+                what: format!("MF{} in {} (NumMFs={n})", i + 1, sec.header.text),
             })
         })
         .collect()
