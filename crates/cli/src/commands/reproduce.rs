@@ -1,12 +1,119 @@
-//! `fuzzymap reproduce` (work in progress).
+//! `fuzzymap reproduce`: the paper's section 6 in one command — train the maps, check the
+//! section-4 preconditions, simulate every controller, write the logs, summary.json and the
+//! report, all atomically.
 
+mod maps;
+mod output;
+mod progress;
+mod runs;
+mod setup;
+
+use std::path::PathBuf;
 use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use fuzzymap_arm::Arm;
+use fuzzymap_mapping::{train_all, Domain, MappingReport};
+use fuzzymap_report::{render, ReportData, TrajectoryFigure};
+
+use self::progress::Progress;
+use self::runs::{Run, CONTROLLERS};
 
 /// Arguments of `fuzzymap reproduce`.
 #[derive(Debug, clap::Args)]
-pub(crate) struct Args {}
+pub(crate) struct Args {
+    /// Output directory; replaced as a whole only when everything succeeded.
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+    /// Experiment file (TOML); default: the paper's experiment embedded in the binary.
+    #[arg(long)]
+    experiment: Option<PathBuf>,
+}
+
+/// Instants at which Fig. 5 draws the arm (s); those past the run's end are dropped.
+const POSE_TIMES: [f64; 4] = [0.0, 3.5, 7.0, 12.0];
+/// Sampling of the desired path for Fig. 5 and the trajectory margins (s).
+const PATH_STEP_S: f64 = 0.01;
 
 /// Runs `fuzzymap reproduce`.
-pub(crate) fn run(_args: Args) -> anyhow::Result<ExitCode> {
-    anyhow::bail!("`fuzzymap reproduce` is not implemented yet")
+pub(crate) fn run(args: Args) -> Result<ExitCode> {
+    let setup = setup::load(args.experiment.as_deref())?;
+    let progress = Progress::new(4);
+    let arm = Arm::new(setup.arm)?;
+
+    progress.step("training the fuzzy maps");
+    let trained = train_all(&arm, &setup.mapping, &progress).context("training the maps")?;
+    progress.done();
+
+    progress.step("mapping errors and stability margins");
+    let domain = Domain::new(&setup.mapping.domain);
+    let duration = setup
+        .sim
+        .config()
+        .duration_s
+        .unwrap_or_else(|| setup.trajectory.duration());
+    let steps = (duration / PATH_STEP_S).round() as usize;
+    let path: Vec<[f64; 2]> = (0..=steps)
+        .map(|k| setup.trajectory.reference(k as f64 * PATH_STEP_S).p)
+        .collect();
+    let mapping = MappingReport::compute(&arm, &domain, &trained.maps, Some(&path))
+        .context("computing the mapping errors and margins")?;
+    progress.done();
+
+    progress.step("simulating the controllers");
+    let mut done: Vec<Run> = Vec::new();
+    for name in CONTROLLERS {
+        progress.step(&format!("simulating {name}"));
+        let mut c = setup::controller(&setup, name, &trained.maps)?;
+        done.push(runs::simulate(
+            &setup.sim,
+            &*setup.trajectory,
+            name,
+            &mut *c,
+        )?);
+    }
+    progress.done();
+
+    progress.step("drawing the report");
+    let (exact_surfaces, mapped_surfaces) = maps::surfaces(&arm, &domain, &trained.maps)?;
+    let poses = done.first().map_or_else(Vec::new, |r| {
+        let end = r.output.t_end;
+        let times: Vec<f64> = POSE_TIMES.iter().copied().filter(|&t| t <= end).collect();
+        runs::poses(&arm, &r.recording, &times)
+    });
+    let d = &setup.mapping.domain;
+    let data = ReportData {
+        title: "fuzzymap — the paper's experiment (§6), reproduced in simulation".into(),
+        experiment_settings: setup.settings.clone(),
+        controllers: done.iter().map(runs::controller_run).collect(),
+        maps: maps::map_tables(&trained.maps, &mapping),
+        stability: maps::stability_rows(&mapping),
+        exact_surfaces,
+        mapped_surfaces,
+        trajectory: TrajectoryFigure {
+            desired: path.iter().map(|p| (p[0], p[1])).collect(),
+            domain_angle_deg: (d.angle_min_deg, d.angle_max_deg),
+            domain_radius_m: (d.radius_min_m, d.radius_max_m),
+            poses,
+        },
+        load: None,
+        notes: Vec::new(),
+    };
+    let report = render(&data)?;
+    let out = output::Outputs {
+        setup: &setup,
+        maps: &trained.maps,
+        mapping: &mapping,
+        runs: &done,
+        report: &report,
+    };
+    output::write_dir(&args.out, &out)?;
+    progress.done();
+    progress.finish();
+
+    output::print(&out, &args.out);
+    if !mapping.holds() {
+        eprintln!("warning: a section-4 stability precondition fails (see the stability table)");
+    }
+    Ok(ExitCode::SUCCESS)
 }
