@@ -1,1 +1,21 @@
 #![doc = include_str!("../README.md")]
+
+mod error;
+mod metrics;
+mod observer;
+mod plant;
+mod rng;
+mod sensor;
+mod sim;
+mod trajectory;
+mod waypoints;
+
+pub use error::{Result, SimError};
+pub use metrics::{Metrics, MetricsCollector, WindowMetrics};
+pub use observer::{CsvLog, Observer, Recording, Sample, LOG_COLUMNS};
+pub use plant::{CoulombModel, Plant, PlantScales};
+pub use rng::NormalRng;
+pub use sensor::{Noise, SensorConfig, VelocitySource};
+pub use sim::{InitialState, RunOutput, SimConfig, Simulator};
+pub use trajectory::{check_trajectory, Circle, Eq19, Line, Trajectory};
+pub use waypoints::Waypoints;

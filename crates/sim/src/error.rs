@@ -1,0 +1,104 @@
+//! Errors of the simulator.
+
+use fuzzymap_arm::ArmError;
+use fuzzymap_control::ControlError;
+
+/// What can go wrong when building or running a simulation.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum SimError {
+    /// A setting is out of range (key as in the experiment file, e.g. `simulation.substeps`).
+    #[error("setting `{key}` = {value}: expected {expected}")]
+    InvalidSetting {
+        /// The setting's key path.
+        key: &'static str,
+        /// The value given (as text).
+        value: String,
+        /// What was expected.
+        expected: &'static str,
+    },
+    /// The trajectory leaves the reachable annulus (or comes within the margin of a singular
+    /// radius) at time `t`.
+    #[error(
+        "trajectory at t = {t} s: p_d = ({x}, {y}) m at radius {radius} m is unreachable or too \
+         close to a singularity: expected {r_min} m ≤ r ≤ {r_max} m"
+    )]
+    Unreachable {
+        /// Time, s.
+        t: f64,
+        /// x_d, m.
+        x: f64,
+        /// y_d, m.
+        y: f64,
+        /// ‖p_d‖, m.
+        radius: f64,
+        /// Smallest allowed radius (|l1 − l2| + margin), m.
+        r_min: f64,
+        /// Largest allowed radius (l1 + l2 − margin), m.
+        r_max: f64,
+    },
+    /// The trajectory is not finite at time `t`.
+    #[error("trajectory at t = {t} s: non-finite {what}")]
+    NonFiniteReference {
+        /// Time, s.
+        t: f64,
+        /// Which quantity (position, velocity, acceleration).
+        what: &'static str,
+    },
+    /// A waypoint file or list is malformed.
+    #[error("waypoints{}: {message}", line.map(|l| format!(" line {l}")).unwrap_or_default())]
+    Waypoints {
+        /// 1-based line (record) number, when known.
+        line: Option<u64>,
+        /// What is wrong.
+        message: String,
+    },
+    /// The plant state became NaN or infinite.
+    #[error("non-finite plant state at t = {t} s ({what})")]
+    NonFiniteState {
+        /// Time, s.
+        t: f64,
+        /// Which quantity.
+        what: &'static str,
+    },
+    /// The tracking error exceeded the bound: the run is considered diverged.
+    #[error("tracking error {error_m} m at t = {t} s exceeds the bound {bound_m} m")]
+    ErrorBound {
+        /// Time, s.
+        t: f64,
+        /// e = ‖p_d − p‖, m.
+        error_m: f64,
+        /// The bound, m.
+        bound_m: f64,
+    },
+    /// The controller failed at time `t`.
+    #[error("controller failed at t = {t} s: {source}")]
+    Control {
+        /// Time, s.
+        t: f64,
+        /// The controller's error.
+        #[source]
+        source: ControlError,
+    },
+    /// The arm model refused (bad parameters, unreachable start).
+    #[error(transparent)]
+    Arm(#[from] ArmError),
+    /// Writing the log failed.
+    #[error("writing the log: {source}")]
+    Log {
+        /// The CSV writer's error.
+        #[from]
+        source: csv::Error,
+    },
+    /// An observer asked to stop the run at time `t`.
+    #[error("stopped by the observer at t = {t} s: {message}")]
+    Stopped {
+        /// Time, s.
+        t: f64,
+        /// Why.
+        message: String,
+    },
+}
+
+/// Result alias of the simulator.
+pub type Result<T> = core::result::Result<T, SimError>;

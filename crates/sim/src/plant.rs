@@ -1,0 +1,197 @@
+//! The simulated arm: the rigid-body model of `fuzzymap-arm` (Eq. 1, 4, 5, 7), optional
+//! Coulomb friction, parameters that may differ from the controller's, classic RK4.
+
+use fuzzymap_arm::{Arm, ArmParams, Vec2};
+use fuzzymap_control::JointState;
+
+use crate::error::{Result, SimError};
+
+/// Scale factors that make the plant differ from the model the controller uses.
+///
+/// | Name | Default | Unit | Applies to |
+/// |---|---|---|---|
+/// | `mass` | 1 | – | m1 … m4 |
+/// | `inertia` | 1 | – | i1 … i4 and the rotor inertias j1, j2 |
+/// | `friction` | 1 | – | viscous μ1, μ2 (Eq. 7) |
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlantScales {
+    /// Factor on the masses.
+    pub mass: f64,
+    /// Factor on the inertias.
+    pub inertia: f64,
+    /// Factor on the viscous friction.
+    pub friction: f64,
+}
+
+impl Default for PlantScales {
+    fn default() -> Self {
+        PlantScales {
+            mass: 1.0,
+            inertia: 1.0,
+            friction: 1.0,
+        }
+    }
+}
+
+impl PlantScales {
+    /// The parameters with the factors applied (lengths, centres of mass and kr unchanged).
+    pub fn apply(&self, p: &ArmParams<f64>) -> ArmParams<f64> {
+        let (m, i, f) = (self.mass, self.inertia, self.friction);
+        ArmParams {
+            m1: p.m1 * m,
+            m2: p.m2 * m,
+            m3: p.m3 * m,
+            m4: p.m4 * m,
+            i1: p.i1 * i,
+            i2: p.i2 * i,
+            i3: p.i3 * i,
+            i4: p.i4 * i,
+            j1: p.j1 * i,
+            j2: p.j2 * i,
+            mu1: p.mu1 * f,
+            mu2: p.mu2 * f,
+            ..*p
+        }
+    }
+}
+
+/// How Coulomb friction τ_c = f_c · s(q̇) is shaped.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CoulombModel {
+    /// s(q̇) = tanh(q̇ / v_s): smooth, so RK4 keeps its order. `velocity_scale` v_s in rad/s.
+    Tanh {
+        /// v_s, rad/s (> 0).
+        velocity_scale: f64,
+    },
+    /// s(q̇) = sign(q̇) (0 at q̇ = 0): the textbook discontinuous model. RK4 is only first order
+    /// across velocity reversals and the arm chatters around q̇ = 0 instead of sticking.
+    Sign,
+}
+
+impl Default for CoulombModel {
+    fn default() -> Self {
+        CoulombModel::Tanh {
+            velocity_scale: 1e-3,
+        }
+    }
+}
+
+/// The simulated arm.
+///
+/// q̈ = B⁻¹ (τ − C q̇ − F q̇ − τ_c(q̇)) with B, C, F from Eq. 4, 5, 7 of the plant's parameters
+/// and τ_c the optional Coulomb friction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Plant {
+    arm: Arm<f64>,
+    coulomb_nm: Vec2<f64>,
+    coulomb_model: CoulombModel,
+}
+
+impl Plant {
+    /// A plant with these parameters and no Coulomb friction.
+    ///
+    /// # Errors
+    /// [`SimError::Arm`] for invalid parameters.
+    pub fn new(params: ArmParams<f64>) -> Result<Self> {
+        Ok(Plant {
+            arm: Arm::new(params)?,
+            coulomb_nm: [0.0, 0.0],
+            coulomb_model: CoulombModel::default(),
+        })
+    }
+
+    /// Adds Coulomb friction f_c (N m per joint).
+    ///
+    /// # Errors
+    /// [`SimError::InvalidSetting`] for a negative or non-finite level, or a non-positive
+    /// velocity scale.
+    pub fn with_coulomb(mut self, level_nm: Vec2<f64>, model: CoulombModel) -> Result<Self> {
+        for v in level_nm {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(SimError::InvalidSetting {
+                    key: "plant.coulomb_nm",
+                    value: v.to_string(),
+                    expected: "a finite number ≥ 0 (N m)",
+                });
+            }
+        }
+        if let CoulombModel::Tanh { velocity_scale } = model {
+            if !(velocity_scale.is_finite() && velocity_scale > 0.0) {
+                return Err(SimError::InvalidSetting {
+                    key: "plant.coulomb_velocity_scale_rad_s",
+                    value: velocity_scale.to_string(),
+                    expected: "a finite number > 0 (rad/s)",
+                });
+            }
+        }
+        self.coulomb_nm = level_nm;
+        self.coulomb_model = model;
+        Ok(self)
+    }
+
+    /// The plant's arm model.
+    pub fn arm(&self) -> &Arm<f64> {
+        &self.arm
+    }
+
+    /// Coulomb friction torque τ_c(q̇), N m.
+    pub fn coulomb(&self, qd: Vec2<f64>) -> Vec2<f64> {
+        let s = |v: f64| match self.coulomb_model {
+            CoulombModel::Tanh { velocity_scale } => (v / velocity_scale).tanh(),
+            CoulombModel::Sign => {
+                if v > 0.0 {
+                    1.0
+                } else if v < 0.0 {
+                    -1.0
+                } else {
+                    0.0
+                }
+            }
+        };
+        [self.coulomb_nm[0] * s(qd[0]), self.coulomb_nm[1] * s(qd[1])]
+    }
+
+    /// Joint acceleration q̈, rad/s², under the joint torque τ, N m.
+    ///
+    /// # Errors
+    /// [`SimError::Arm`] when the state or torque is not finite.
+    #[inline]
+    pub fn acceleration(&self, q: Vec2<f64>, qd: Vec2<f64>, tau: Vec2<f64>) -> Result<Vec2<f64>> {
+        let tc = self.coulomb(qd);
+        Ok(self
+            .arm
+            .forward_dynamics(q, qd, [tau[0] - tc[0], tau[1] - tc[1]])?)
+    }
+
+    /// One classic RK4 step of length `dt` (s) with the torque τ (N m) held constant.
+    ///
+    /// # Errors
+    /// [`SimError::Arm`] when a stage is not finite.
+    pub fn rk4_step(
+        &self,
+        s: &JointState<f64>,
+        tau: Vec2<f64>,
+        dt: f64,
+    ) -> Result<JointState<f64>> {
+        let add = |a: Vec2<f64>, b: Vec2<f64>, h: f64| [a[0] + h * b[0], a[1] + h * b[1]];
+        let k1v = s.qd;
+        let k1a = self.acceleration(s.q, s.qd, tau)?;
+        let (q2, v2) = (add(s.q, k1v, 0.5 * dt), add(s.qd, k1a, 0.5 * dt));
+        let k2a = self.acceleration(q2, v2, tau)?;
+        let (q3, v3) = (add(s.q, v2, 0.5 * dt), add(s.qd, k2a, 0.5 * dt));
+        let k3a = self.acceleration(q3, v3, tau)?;
+        let (q4, v4) = (add(s.q, v3, dt), add(s.qd, k3a, dt));
+        let k4a = self.acceleration(q4, v4, tau)?;
+        let h6 = dt / 6.0;
+        let comb = |x: Vec2<f64>, a: Vec2<f64>, b: Vec2<f64>, c: Vec2<f64>, d: Vec2<f64>| {
+            [
+                x[0] + h6 * (a[0] + 2.0 * b[0] + 2.0 * c[0] + d[0]),
+                x[1] + h6 * (a[1] + 2.0 * b[1] + 2.0 * c[1] + d[1]),
+            ]
+        };
+        Ok(JointState {
+            q: comb(s.q, k1v, v2, v3, v4),
+            qd: comb(s.qd, k1a, k2a, k3a, k4a),
+        })
+    }
+}

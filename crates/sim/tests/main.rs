@@ -1,0 +1,5 @@
+//! Integration tests of fuzzymap-sim (one binary).
+
+mod closed_loop;
+mod non_idealities;
+mod trajectories;
