@@ -1,4 +1,5 @@
 //! Integration tests of fuzzymap-fis (one binary).
 
 mod conformance;
+mod properties;
 mod reader;

@@ -122,7 +122,8 @@ fn sections(text: &str) -> Result<Sections<'_>, FisError> {
 
 fn numbered(header: &str, prefix: &str) -> Option<Option<usize>> {
     let inner = &header[1..header.len() - 1];
-    if inner.len() < prefix.len() || !inner[..prefix.len()].eq_ignore_ascii_case(prefix) {
+    let head = inner.get(..prefix.len())?;
+    if !head.eq_ignore_ascii_case(prefix) {
         return None;
     }
     Some(inner[prefix.len()..].parse().ok().filter(|&k| k >= 1))
@@ -314,7 +315,7 @@ fn mf_entries<'a>(sec: &Section<'a>) -> Result<Vec<Entry<'a>>, FisError> {
     let mut found = 0;
     for e in &sec.entries {
         let k = e.key.text;
-        if k.len() > 2 && k[..2].eq_ignore_ascii_case("mf") {
+        if k.len() > 2 && k.get(..2).is_some_and(|h| h.eq_ignore_ascii_case("mf")) {
             let idx: usize = k[2..]
                 .parse()
                 .ok()
@@ -352,7 +353,7 @@ fn warn_unknown(sec: &Section<'_>, warnings: &mut Vec<Warning>) {
         let known = ["Name", "Range", "NumMFs"]
             .iter()
             .any(|n| n.eq_ignore_ascii_case(k))
-            || (k.len() > 2 && k[..2].eq_ignore_ascii_case("mf"));
+            || (k.len() > 2 && k.get(..2).is_some_and(|h| h.eq_ignore_ascii_case("mf")));
         if !known {
             warnings.push(Warning {
                 line: e.key.line,
