@@ -190,3 +190,63 @@ fn map_shapes_are_checked() {
     }
     let _ = Elbow::Positive;
 }
+
+/// The same maps in another scalar type (f32, Counted).
+fn cast_maps<S: fuzzymap_real::Real>(m: &FmtMaps<f64>) -> FmtMaps<S> {
+    let c = |e: &Evaluator<f64>| Evaluator::new(e.fis().cast::<S>()).unwrap();
+    FmtMaps {
+        jt: [0, 1, 2, 3].map(|k| c(&m.jt[k])),
+        bjinv: [0, 1, 2, 3].map(|k| c(&m.bjinv[k])),
+    }
+}
+
+#[test]
+fn fmt_runs_in_f32_and_counted_with_the_same_numbers() {
+    use fuzzymap_arm::{Arm, ArmParams};
+    use fuzzymap_real::{Counted, OpCounts};
+    let arm = arm();
+    let maps = vertex_maps(
+        &arm,
+        &linspace(ANGLE.0, ANGLE.1, 3),
+        &linspace(RADIUS.0, RADIUS.1, 3),
+    );
+    let x = state_at(&arm, 0.5, 0.37, [0.2, -0.1]);
+    let r = reference_for(&x);
+    let t64 = PdFmt::new(arm, Gains::mbt_table2(), maps.clone())
+        .unwrap()
+        .torque(0.0, &x, &r)
+        .unwrap();
+
+    let arm32 = Arm::new(ArmParams::table1().cast::<f32>()).unwrap();
+    let mut f32_law = PdFmt::new(arm32, Gains::mbt_table2(), cast_maps::<f32>(&maps)).unwrap();
+    let x32 = JointState {
+        q: x.q.map(|v| v as f32),
+        qd: x.qd.map(|v| v as f32),
+    };
+    let r32 = TaskReference {
+        p: r.p.map(|v| v as f32),
+        v: r.v.map(|v| v as f32),
+        a: r.a.map(|v| v as f32),
+    };
+    let t32 = f32_law.torque(0.0, &x32, &r32).unwrap();
+    assert_close(t32.map(f64::from), t64, 2e-3, "f32");
+
+    let armc = Arm::new(ArmParams::table1().cast::<Counted>()).unwrap();
+    let mut counted = PdFmt::new(armc, Gains::mbt_table2(), cast_maps::<Counted>(&maps)).unwrap();
+    let xc = JointState {
+        q: x.q.map(Counted),
+        qd: x.qd.map(Counted),
+    };
+    let rc = TaskReference {
+        p: r.p.map(Counted),
+        v: r.v.map(Counted),
+        a: r.a.map(Counted),
+    };
+    OpCounts::reset();
+    let tc = counted.torque(Counted(0.0), &xc, &rc).unwrap();
+    let ops = OpCounts::read();
+    assert_close([tc[0].0, tc[1].0], t64, 0.0, "Counted");
+    // FK's two sin_cos and one atan2; no J⁻¹ (no division outside the maps' normalisation).
+    assert_eq!(ops.sqrts, 1, "{ops:?}");
+    assert!(ops.transcendentals >= 5, "{ops:?}");
+}

@@ -216,6 +216,22 @@ fn counted_runs_every_law_with_the_same_numbers() {
     OpCounts::reset();
     let _ = paper.torque(c(0.0), &xc, &rc).unwrap();
     let n_paper = OpCounts::read();
+    let count = |c: &mut dyn Controller<Counted>| {
+        OpCounts::reset();
+        c.torque(Counted(0.0), &xc, &rc).unwrap();
+        OpCounts::read()
+    };
+    for (name, n) in [
+        ("pd", count(&mut Pd::new(armc, Gains::pd_table2()).unwrap())),
+        ("mbt", count(&mut PdMbt::new(armc, gm).unwrap())),
+        ("mbt_paper", count(&mut PdMbtPaper::new(armc, gm).unwrap())),
+        ("full", count(&mut FullModel::new(armc, gm).unwrap())),
+    ] {
+        eprintln!(
+            "{name:>9}: {} add, {} mul, {} div, {} sqrt, {} transcendental, {} cmp",
+            n.additions, n.multiplications, n.divisions, n.sqrts, n.transcendentals, n.comparisons
+        );
+    }
     let t = PdMbt::new(arm, Gains::mbt_table2())
         .unwrap()
         .torque(0.0, &x, &r)
