@@ -87,3 +87,19 @@ fn derived_constants_of_table1() {
     assert!((b.at(0, 1) - 0.841142).abs() < 1e-12);
     assert!((b.at(1, 1) - 1.341142).abs() < 1e-12);
 }
+
+#[test]
+fn start_posture_of_the_paper_trajectory() {
+    // spec/experiment.md: the rest state at the IK of p_d(0) = 0.39 (cos 10°, sin 10°) m on the
+    // q2 > 0 branch is q0 = (−0.501598, 1.352261) rad.
+    let arm = Arm::new(ArmParams::table1()).unwrap();
+    let phi = core::f64::consts::PI / 18.0;
+    let q0 = arm
+        .inverse_kinematics(
+            [0.39 * phi.cos(), 0.39 * phi.sin()],
+            fuzzymap_arm::Elbow::Positive,
+        )
+        .unwrap();
+    assert!((q0[0] + 0.501598).abs() < 1e-6, "{q0:?}");
+    assert!((q0[1] - 1.352261).abs() < 1e-6, "{q0:?}");
+}
