@@ -1,3 +1,6 @@
 //! Integration tests of the `fuzzymap` binary (one test binary, one module per subcommand).
 
+mod anfis;
+mod bench;
 mod eval;
+mod reproduce;

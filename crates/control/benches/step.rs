@@ -1,239 +1,171 @@
-//! One controller step (f64) of every law, with map layouts of the paper's setups:
-//! Jᵀ maps 3 trimf on the angle, constant (Table 3); B J⁻¹ low cost trimf [3 2] / [2 2],
-//! constant (Table 5); B J⁻¹ accurate [3 3] gbellmf, linear (Table 4); structured maps
-//! 5 trimf on the radius, constant. Consequents are the exact elements at the MF centres.
+//! One controller step of every law, in f64 and f32: one criterion group per controller
+//! (`pd`, `mbt`, `mbt_paper`, `fmt_lowcost`, `fmt_accurate`, `fmt_structured`, `full`), each
+//! with the functions `f64` and `f32`.
+//!
+//! The FMT laws use the maps `fuzzymap_mapping` trains with the paper's configuration
+//! (`MappingConfig::default()`: Table 3 Jᵀ, Table 4 accurate and Table 5 low-cost B J⁻¹, the
+//! structured radius maps), trained once at start-up (a few seconds) and cast to f32. Each
+//! iteration is one step at the next of 256 states along Eq. 19's first branch (0–10 s), with a
+//! tracking error of up to 1 mm and 1 cm/s, so the membership search sees every segment.
+//! Steps go through `Box<dyn Controller>` (one indirect call per step). `fuzzymap bench`
+//! measures the same thing monomorphically with a median over batches and adds the counts.
 //!
 //! `cargo bench -p fuzzymap-control --bench step -- --warm-up-time 1 --measurement-time 2`
 
-use core::f64::consts::FRAC_PI_2;
+use core::f64::consts::PI;
 
 use criterion::{black_box, criterion_main, Criterion};
-use fuzzymap_arm::{structured_factors, Arm, ArmParams, Elbow};
+use fuzzymap_arm::{Arm, ArmParams, Elbow};
 use fuzzymap_control::{
     Controller, Evaluator, FmtMaps, FullModel, Gains, JointState, Pd, PdFmt, PdFmtStructured,
     PdMbt, PdMbtPaper, StructuredMaps, TaskReference,
 };
-use fuzzymap_fis::{
-    AndMethod, Connection, Consequent, Defuzz, Fis, InputVariable, MembershipFn, OrMethod,
-    OutputTerm, OutputVariable, Rule, Term,
-};
+use fuzzymap_mapping::{train_setups, MapSet, MappingConfig};
+use fuzzymap_real::Real;
 
-#[derive(Clone, Copy)]
-enum Kind {
-    Trimf,
-    Gbell,
+/// Eq. 19's first branch at t ≤ 10 s: ρ = 0.39 + 0.08 sin(πt) m, φ = 0.039 π t + π/18 rad,
+/// p = ρ (cos φ, sin φ), with analytic ṗ and p̈.
+fn eq19_f1(t: f64) -> TaskReference<f64> {
+    let (sw, cw) = (PI * t).sin_cos();
+    let (rho, rho_d, rho_dd) = (0.39 + 0.08 * sw, 0.08 * PI * cw, -0.08 * PI * PI * sw);
+    let (phi, phi_d) = (0.039 * PI * t + PI / 18.0, 0.039 * PI);
+    let (s, c) = phi.sin_cos();
+    let (u, n) = ([c, s], [-s, c]);
+    let comb = |a: f64, b: f64| [a * u[0] + b * n[0], a * u[1] + b * n[1]];
+    TaskReference {
+        p: comb(rho, 0.0),
+        v: comb(rho_d, rho * phi_d),
+        a: comb(rho_dd - rho * phi_d * phi_d, 2.0 * rho_d * phi_d),
+    }
 }
 
-fn input(name: &str, lo: f64, hi: f64, n: usize, kind: Kind) -> InputVariable<f64> {
-    let a = (hi - lo) / (2.0 * (n - 1) as f64);
-    let terms = (0..n)
-        .map(|j| {
-            let c = lo + 2.0 * a * j as f64;
-            Term {
-                name: format!("{name}{j}"),
-                mf: match kind {
-                    Kind::Trimf => MembershipFn::Trimf([c - 2.0 * a, c, c + 2.0 * a]),
-                    Kind::Gbell => MembershipFn::Gbellmf([a, 2.0, c]),
+type Sample<R> = (JointState<R>, TaskReference<R>);
+
+fn samples(arm: &Arm<f64>, n: usize) -> Vec<Sample<f64>> {
+    (0..n)
+        .map(|k| {
+            let t = 10.0 * k as f64 / n as f64;
+            let r = eq19_f1(t);
+            let p = [
+                r.p[0] + 1e-3 * (7.0 * t).sin(),
+                r.p[1] + 1e-3 * (5.0 * t).cos(),
+            ];
+            let q = arm.inverse_kinematics(p, Elbow::Positive).unwrap();
+            let v = [
+                r.v[0] + 1e-2 * (3.0 * t).cos(),
+                r.v[1] + 1e-2 * (11.0 * t).sin(),
+            ];
+            let qd = arm.jacobian_inverse(q).unwrap().mul_vec(v);
+            (JointState { q, qd }, r)
+        })
+        .collect()
+}
+
+fn cast<R: Real>(s: &[Sample<f64>]) -> Vec<Sample<R>> {
+    let v = |x: [f64; 2]| [R::from_f64(x[0]), R::from_f64(x[1])];
+    s.iter()
+        .map(|(st, r)| {
+            (
+                JointState {
+                    q: v(st.q),
+                    qd: v(st.qd),
                 },
-            }
-        })
-        .collect();
-    InputVariable {
-        name: name.into(),
-        range: [lo, hi],
-        terms,
-    }
-}
-
-/// A grid system over `axes` (lo, hi, n), rule outputs `f` at the MF centres (constant) or
-/// that constant plus a zero slope (linear, to exercise the linear consequent).
-fn grid(
-    axes: &[(f64, f64, usize)],
-    kind: Kind,
-    linear: bool,
-    f: impl Fn(&[f64]) -> f64,
-) -> Evaluator<f64> {
-    let inputs: Vec<_> = axes
-        .iter()
-        .enumerate()
-        .map(|(i, &(lo, hi, n))| input(&format!("in{i}"), lo, hi, n, kind))
-        .collect();
-    let mut combos: Vec<Vec<usize>> = vec![vec![]];
-    for &(_, _, n) in axes {
-        combos = combos
-            .into_iter()
-            .flat_map(|p| (0..n).map(move |j| [p.clone(), vec![j]].concat()))
-            .collect();
-    }
-    let centre = |i: usize, j: usize| {
-        let (lo, hi, n) = axes[i];
-        lo + (hi - lo) * j as f64 / (n - 1) as f64
-    };
-    let mut terms = Vec::new();
-    let mut rules = Vec::new();
-    for (r, combo) in combos.iter().enumerate() {
-        let x: Vec<f64> = combo
-            .iter()
-            .enumerate()
-            .map(|(i, &j)| centre(i, j))
-            .collect();
-        let v = f(&x);
-        let consequent = if linear {
-            let mut p = vec![0.0; axes.len()];
-            p.push(v);
-            Consequent::Linear(p)
-        } else {
-            Consequent::Constant(v)
-        };
-        terms.push(OutputTerm {
-            name: format!("o{r}"),
-            consequent,
-        });
-        rules.push(Rule {
-            antecedent: combo.iter().map(|&j| j as i32 + 1).collect(),
-            consequent: vec![r as i32 + 1],
-            weight: 1.0,
-            connection: Connection::And,
-        });
-    }
-    Evaluator::new(Fis {
-        name: "bench".into(),
-        and_method: AndMethod::Prod,
-        or_method: OrMethod::Max,
-        imp_method: "prod".into(),
-        agg_method: "max".into(),
-        defuzz: Defuzz::WtAver,
-        inputs,
-        outputs: vec![OutputVariable {
-            name: "out".into(),
-            range: [-100.0, 100.0],
-            terms,
-        }],
-        rules,
-    })
-    .unwrap()
-}
-
-const ANGLE: (f64, f64) = (0.0, FRAC_PI_2);
-const RADIUS: (f64, f64) = (0.295, 0.495);
-
-fn element(arm: &Arm<f64>, bjinv: bool, k: usize, angle: f64, radius: f64) -> f64 {
-    let q = arm
-        .inverse_kinematics(
-            [radius * angle.cos(), radius * angle.sin()],
-            Elbow::Positive,
-        )
-        .unwrap();
-    let m = if bjinv {
-        arm.b_jinv(q).unwrap()
-    } else {
-        arm.jacobian(q).transpose()
-    };
-    m.at(k / 2, k % 2)
-}
-
-fn fmt_maps(arm: &Arm<f64>, accurate: bool) -> FmtMaps<f64> {
-    let r_mid = 0.5 * (RADIUS.0 + RADIUS.1);
-    let jt = [0, 1, 2, 3].map(|k| {
-        grid(&[(ANGLE.0, ANGLE.1, 3)], Kind::Trimf, false, |x| {
-            element(arm, false, k, x[0], r_mid)
-        })
-    });
-    let bjinv = [0, 1, 2, 3].map(|k| {
-        let f = |x: &[f64]| element(arm, true, k, x[0], x[1]);
-        if accurate {
-            grid(
-                &[(ANGLE.0, ANGLE.1, 3), (RADIUS.0, RADIUS.1, 3)],
-                Kind::Gbell,
-                true,
-                f,
+                TaskReference {
+                    p: v(r.p),
+                    v: v(r.v),
+                    a: v(r.a),
+                },
             )
-        } else {
-            let n_angle = if k == 0 { 3 } else { 2 };
-            grid(
-                &[(ANGLE.0, ANGLE.1, n_angle), (RADIUS.0, RADIUS.1, 2)],
-                Kind::Trimf,
-                false,
-                f,
-            )
-        }
-    });
-    FmtMaps { jt, bjinv }
+        })
+        .collect()
 }
 
-fn structured_maps(arm: &Arm<f64>) -> StructuredMaps<f64> {
-    let make = |k: usize| {
-        grid(&[(RADIUS.0, RADIUS.1, 5)], Kind::Trimf, false, |x| {
-            let f = structured_factors(arm, x[0], Elbow::Positive).unwrap();
-            [
-                f.kt21,
-                f.kt22,
-                f.bk.at(0, 0),
-                f.bk.at(0, 1),
-                f.bk.at(1, 0),
-                f.bk.at(1, 1),
-            ][k]
-        })
-    };
+fn ev<R: Real>(maps: &MapSet, setup: &str, element: &str) -> Evaluator<R> {
+    let m = maps.setup(setup).unwrap().map(element).unwrap();
+    Evaluator::new(m.fis().cast::<R>()).unwrap()
+}
+
+fn fmt_maps<R: Real>(maps: &MapSet, bjinv: &str) -> FmtMaps<R> {
+    let names = ["11", "12", "21", "22"];
+    FmtMaps {
+        jt: names.map(|e| ev(maps, "jt", e)),
+        bjinv: names.map(|e| ev(maps, bjinv, e)),
+    }
+}
+
+fn structured_maps<R: Real>(maps: &MapSet) -> StructuredMaps<R> {
+    let e = |n| ev(maps, "structured", n);
     StructuredMaps {
-        kt21: make(0),
-        kt22: make(1),
-        bk11: make(2),
-        bk12: make(3),
-        bk21: make(4),
-        bk22: make(5),
+        kt21: e("kt21"),
+        kt22: e("kt22"),
+        bk11: e("bk11"),
+        bk12: e("bk12"),
+        bk21: e("bk21"),
+        bk22: e("bk22"),
     }
+}
+
+/// Every law in scalar type `R`, by name.
+fn laws<R: Real>(maps: &MapSet) -> Vec<(&'static str, Box<dyn Controller<R>>)> {
+    let arm = Arm::new(ArmParams::table1().cast::<R>()).unwrap();
+    let g = Gains::mbt_table2();
+    vec![
+        ("pd", Box::new(Pd::new(arm, Gains::pd_table2()).unwrap())),
+        ("mbt", Box::new(PdMbt::new(arm, g).unwrap())),
+        ("mbt_paper", Box::new(PdMbtPaper::new(arm, g).unwrap())),
+        (
+            "fmt_lowcost",
+            Box::new(PdFmt::new(arm, g, fmt_maps(maps, "bjinv_lowcost")).unwrap()),
+        ),
+        (
+            "fmt_accurate",
+            Box::new(PdFmt::new(arm, g, fmt_maps(maps, "bjinv_accurate")).unwrap()),
+        ),
+        (
+            "fmt_structured",
+            Box::new(PdFmtStructured::new(arm, g, structured_maps(maps)).unwrap()),
+        ),
+        ("full", Box::new(FullModel::new(arm, g).unwrap())),
+    ]
+}
+
+/// Benchmarks one step of `law` cycling through `samples` (every step checked to succeed
+/// first).
+fn step<R: Real>(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    id: &str,
+    law: &mut dyn Controller<R>,
+    samples: &[Sample<R>],
+) {
+    for (s, r) in samples {
+        law.torque(R::ZERO, s, r).unwrap();
+    }
+    let mut k = 0;
+    g.bench_function(id, |b| {
+        b.iter(|| {
+            let (s, r) = &samples[k % samples.len()];
+            k += 1;
+            law.torque(black_box(R::ZERO), black_box(s), black_box(r))
+        })
+    });
 }
 
 fn bench_steps(c: &mut Criterion) {
     let arm = Arm::new(ArmParams::table1()).unwrap();
-    let g = Gains::mbt_table2();
-    let q = arm
-        .inverse_kinematics([0.3, 0.25], Elbow::Positive)
-        .unwrap();
-    let state = JointState { q, qd: [0.3, -0.4] };
-    let reference = TaskReference {
-        p: [0.301, 0.249],
-        v: [0.05, 0.1],
-        a: [0.2, -0.3],
-    };
-    let mut laws: Vec<(&str, Box<dyn Controller<f64>>)> = vec![
-        ("pd", Box::new(Pd::new(arm, Gains::pd_table2()).unwrap())),
-        ("mbt", Box::new(PdMbt::new(arm, g).unwrap())),
-        ("mbt_paper", Box::new(PdMbtPaper::new(arm, g).unwrap())),
-        ("full", Box::new(FullModel::new(arm, g).unwrap())),
-        (
-            "fmt_lowcost",
-            Box::new(PdFmt::new(arm, g, fmt_maps(&arm, false)).unwrap()),
-        ),
-        (
-            "fmt_accurate",
-            Box::new(PdFmt::new(arm, g, fmt_maps(&arm, true)).unwrap()),
-        ),
-        (
-            "fmt_structured",
-            Box::new(PdFmtStructured::new(arm, g, structured_maps(&arm)).unwrap()),
-        ),
-    ];
-    let lowcost = fmt_maps(&arm, false);
-    let accurate = fmt_maps(&arm, true);
-    eprintln!(
-        "evaluator paths: jt {}, bjinv low cost {}, bjinv accurate {}, structured {}",
-        lowcost.jt[0].path(),
-        lowcost.bjinv[0].path(),
-        accurate.bjinv[0].path(),
-        structured_maps(&arm).kt21.path()
-    );
-    let mut group = c.benchmark_group("controller_step");
-    for (name, law) in laws.iter_mut() {
-        group.bench_function(*name, |b| {
-            b.iter(|| {
-                law.torque(0.0, black_box(&state), black_box(&reference))
-                    .unwrap()
-            })
-        });
+    let names = ["jt", "bjinv_lowcost", "bjinv_accurate", "structured"];
+    let maps = train_setups(&arm, &MappingConfig::default(), &names, &())
+        .unwrap()
+        .maps;
+    let s64 = samples(&arm, 256);
+    let s32 = cast::<f32>(&s64);
+    let mut l64 = laws::<f64>(&maps);
+    let mut l32 = laws::<f32>(&maps);
+    for ((name, a), (_, b)) in l64.iter_mut().zip(l32.iter_mut()) {
+        let mut g = c.benchmark_group(*name);
+        step(&mut g, "f64", a.as_mut(), &s64);
+        step(&mut g, "f32", b.as_mut(), &s32);
+        g.finish();
     }
-    group.finish();
 }
 
 /// The group (what `criterion_group!` would generate, written out so that it has docs).

@@ -20,7 +20,8 @@
 //! code and not by hand. The table reports, per kind of operation, the **maximum over the
 //! samples** (a bound for any single step; the mean of the flops is given beside it). flops =
 //! additions (incl. subtractions) + multiplications. For the FMT laws the operations inside the
-//! fuzzy maps alone are also counted (every map evaluated at the sample's polar coordinates).
+//! fuzzy maps alone are also counted and timed (every map evaluated at the sample's polar
+//! coordinates, the rest of the step left out), to show where an FMT step's cost goes.
 //!
 //! **Timing.** Each controller, in f64 and in f32, runs over the whole sequence of timing
 //! samples once unchecked for warm-up and validation (every step must succeed), then in
@@ -41,7 +42,7 @@ use std::time::Instant;
 
 use anyhow::Context;
 use fuzzymap_arm::Arm;
-use fuzzymap_control::{Controller, Evaluator, NoFirePolicy};
+use fuzzymap_control::{Controller, NoFirePolicy};
 use fuzzymap_mapping::MapSet;
 use fuzzymap_real::{Counted, OpCounts, Real};
 
@@ -99,6 +100,8 @@ pub(crate) struct LoadRow {
     pub(crate) flops_mean: f64,
     /// Operations inside the fuzzy maps alone (FMT laws), per kind the maximum.
     pub(crate) map_counts: Option<OpCounts>,
+    /// Median time of the fuzzy-map evaluations alone of one step in f64 (FMT laws), ns.
+    pub(crate) map_ns_f64: Option<f64>,
 }
 
 /// The load of every controller step: what `fuzzymap bench` prints and what the report's
@@ -140,6 +143,10 @@ pub(crate) fn measure(maps: &MapSet, opts: &LoadOptions) -> anyhow::Result<LoadT
     );
     let mc = ControllerMaps::<Counted>::new(maps)?;
     let (arm32, armc) = (arm::<f32>()?, arm::<Counted>()?);
+    let (p64, pc) = (
+        polar::<f64>(&arm64, &timed),
+        polar::<Counted>(&arm64, &counted),
+    );
     let mut rows = Vec::new();
     for kind in Kind::ALL {
         let what = || format!("controller {}", kind.key());
@@ -155,7 +162,8 @@ pub(crate) fn measure(maps: &MapSet, opts: &LoadOptions) -> anyhow::Result<LoadT
             ns_f32,
             counts,
             flops_mean,
-            map_counts: map_counts(kind, &mc, &tc)?,
+            map_counts: map_counts(kind, &mc, &pc).with_context(what)?,
+            map_ns_f64: map_time(kind, &m64, &p64, opts.batches).with_context(what)?,
         });
     }
     let profile = if cfg!(debug_assertions) {
@@ -213,59 +221,110 @@ fn time<R: Real, C: Controller<R>>(
         c.torque(*t, state, reference)
             .with_context(|| format!("step at t = {t} s"))?;
     }
-    let mut per_step: Vec<f64> = (0..batches.max(1))
-        .map(|_| {
-            let start = Instant::now();
-            for (t, state, reference) in samples {
-                let tau = c.torque(black_box(*t), black_box(state), black_box(reference));
-                let _ = black_box(tau);
-            }
-            start.elapsed().as_nanos() as f64 / samples.len().max(1) as f64
-        })
-        .collect();
-    per_step.sort_by(f64::total_cmp);
-    Ok(per_step[per_step.len() / 2])
+    Ok(median_per_step(batches, samples.len(), || {
+        for (t, state, reference) in samples {
+            let tau = c.torque(black_box(*t), black_box(state), black_box(reference));
+            let _ = black_box(tau);
+        }
+    }))
 }
 
-/// Operations inside the fuzzy maps of an FMT law: every map at each sample's polar
-/// coordinates of p = FK(q), per kind the maximum; `None` for the other laws.
+/// The polar coordinates (angle rad, radius m) of p = FK(q) of every sample, in `R`.
+fn polar<R: Real>(arm: &Arm<f64>, samples: &[Sample<f64>]) -> Vec<[R; 2]> {
+    samples
+        .iter()
+        .map(|(_, state, _)| {
+            let p = arm.forward_kinematics(state.q);
+            [R::from_f64(p[1].atan2(p[0])), R::from_f64(p[0].hypot(p[1]))]
+        })
+        .collect()
+}
+
+/// Evaluates every fuzzy map of the FMT law `kind` at (angle, radius) and returns their
+/// outputs (no other arithmetic); `None` for the laws without maps.
+#[inline]
+fn eval_maps<R: Real>(
+    kind: Kind,
+    maps: &ControllerMaps<R>,
+    [angle, radius]: [R; 2],
+) -> anyhow::Result<Option<[R; 8]>> {
+    let both = [angle, radius];
+    let mut out = [R::ZERO; 8];
+    match kind {
+        Kind::FmtLowcost | Kind::FmtAccurate => {
+            let m = if kind == Kind::FmtLowcost {
+                &maps.lowcost
+            } else {
+                &maps.accurate
+            };
+            for (o, e) in out.iter_mut().zip(m.jt.iter().chain(&m.bjinv)) {
+                *o = e.eval1(&both[..e.num_inputs().min(2)], NoFirePolicy::Error)?;
+            }
+        }
+        Kind::FmtStructured => {
+            let s = &maps.structured;
+            for (o, e) in out
+                .iter_mut()
+                .zip([&s.kt21, &s.kt22, &s.bk11, &s.bk12, &s.bk21, &s.bk22])
+            {
+                *o = e.eval1(&[radius], NoFirePolicy::Error)?;
+            }
+        }
+        _ => return Ok(None),
+    }
+    Ok(Some(out))
+}
+
+/// Operations inside the fuzzy maps of an FMT law (every map at each sample's polar
+/// coordinates), per kind the maximum; `None` for the other laws.
 fn map_counts(
     kind: Kind,
     maps: &ControllerMaps<Counted>,
-    samples: &[Sample<Counted>],
+    polar: &[[Counted; 2]],
 ) -> anyhow::Result<Option<OpCounts>> {
-    let arm: Arm<f64> = arm()?;
-    let mut max = OpCounts::default();
-    for (_, state, _) in samples {
-        let p = arm.forward_kinematics([state.q[0].0, state.q[1].0]);
-        let angle = Counted(p[1].atan2(p[0]));
-        let radius = Counted(p[0].hypot(p[1]));
-        let both = [angle, radius];
-        let run = |m: &Evaluator<Counted>, inputs: &[Counted]| -> anyhow::Result<()> {
-            m.eval1(inputs, NoFirePolicy::Error)?;
-            Ok(())
-        };
+    let mut max = None;
+    for &x in polar {
         OpCounts::reset();
-        match kind {
-            Kind::FmtLowcost | Kind::FmtAccurate => {
-                let m = if kind == Kind::FmtLowcost {
-                    &maps.lowcost
-                } else {
-                    &maps.accurate
-                };
-                for e in m.jt.iter().chain(&m.bjinv) {
-                    run(e, &both[..e.num_inputs().min(2)])?;
-                }
-            }
-            Kind::FmtStructured => {
-                let s = &maps.structured;
-                for e in [&s.kt21, &s.kt22, &s.bk11, &s.bk12, &s.bk21, &s.bk22] {
-                    run(e, &[radius])?;
-                }
-            }
-            _ => return Ok(None),
+        let y = eval_maps(kind, maps, x)?;
+        let n = OpCounts::read();
+        if y.is_none() {
+            return Ok(None);
         }
-        max = max_counts(max, OpCounts::read());
+        max = Some(max_counts(max.unwrap_or_default(), n));
     }
-    Ok(Some(max))
+    Ok(max)
+}
+
+/// Median ns spent in the fuzzy maps of one step of an FMT law (same batches as [`time`]);
+/// `None` for the other laws.
+fn map_time<R: Real>(
+    kind: Kind,
+    maps: &ControllerMaps<R>,
+    polar: &[[R; 2]],
+    batches: usize,
+) -> anyhow::Result<Option<f64>> {
+    if !kind.has_maps() {
+        return Ok(None);
+    }
+    for &x in polar {
+        eval_maps(kind, maps, x)?;
+    }
+    Ok(Some(median_per_step(batches, polar.len(), || {
+        for x in polar {
+            let _ = black_box(eval_maps(kind, maps, black_box(*x)));
+        }
+    })))
+}
+
+/// Median over `batches` runs of `batch` (which performs `steps` steps) of its time / steps, ns.
+fn median_per_step(batches: usize, steps: usize, mut batch: impl FnMut()) -> f64 {
+    let mut per_step: Vec<f64> = (0..batches.max(1))
+        .map(|_| {
+            let start = Instant::now();
+            batch();
+            start.elapsed().as_nanos() as f64 / steps.max(1) as f64
+        })
+        .collect();
+    per_step.sort_by(f64::total_cmp);
+    per_step[per_step.len() / 2]
 }

@@ -41,7 +41,8 @@ impl LoadTable {
     /// Per controller: `ns_per_step` (f64, median), `ns_per_step_f32`, the counts (`flops`,
     /// `additions`, `multiplications`, `divisions`, `sqrts`, `transcendentals`,
     /// `comparisons`: per-kind maxima over the count samples), `flops_mean`,
-    /// `ratio_to_mbt` (time), `map_ops` (operations inside the fuzzy maps, FMT laws) and
+    /// `ratio_to_mbt` (time), `map_ops` and `map_ns_per_step` (operations and f64 time inside
+    /// the fuzzy maps, FMT laws) and
     /// `estimate_us` (µs per step on each assumed embedded core).
     pub(crate) fn to_json(&self) -> Value {
         let mut controllers = Map::new();
@@ -54,6 +55,9 @@ impl LoadTable {
             m.insert("ratio_to_mbt".into(), json!(self.time_ratio(row)));
             if let Some(mc) = &row.map_counts {
                 m.insert("map_ops".into(), Value::Object(counts_json(mc)));
+            }
+            if let Some(ns) = row.map_ns_f64 {
+                m.insert("map_ns_per_step".into(), json!(ns));
             }
             let est: Map<String, Value> = COST_MODELS
                 .iter()
@@ -76,7 +80,7 @@ impl LoadTable {
         );
         let _ = writeln!(
             s,
-            "{:<22} {:>8} {:>8} {:>6} | {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>5} | {:>9}",
+            "{:<22} {:>8} {:>8} {:>6} | {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>5} | {:>9} {:>8} {:>7}",
             "controller",
             "ns f64",
             "ns f32",
@@ -88,13 +92,15 @@ impl LoadTable {
             "sqrt",
             "trans",
             "cmp",
-            "map flops"
+            "map flops",
+            "map div",
+            "map ns"
         );
         for r in &self.rows {
             let c = &r.counts;
             let _ = writeln!(
                 s,
-                "{:<22} {:>8.1} {:>8.1} {:>6.2} | {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>5} | {:>9}",
+                "{:<22} {:>8.1} {:>8.1} {:>6.2} | {:>6} {:>5} {:>5} {:>4} {:>4} {:>5} {:>5} | {:>9} {:>8} {:>7}",
                 r.kind.label(),
                 r.ns_f64,
                 r.ns_f32,
@@ -108,6 +114,10 @@ impl LoadTable {
                 c.comparisons,
                 r.map_counts
                     .map_or_else(|| "–".to_string(), |m| m.flops().to_string()),
+                r.map_counts
+                    .map_or_else(|| "–".to_string(), |m| m.divisions.to_string()),
+                r.map_ns_f64
+                    .map_or_else(|| "–".to_string(), |ns| format!("{ns:.1}")),
             );
         }
         let _ = writeln!(s, "\nEstimated µs per step on embedded cores (counts × assumed cycles; ×MBT in brackets):");

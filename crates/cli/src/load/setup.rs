@@ -43,6 +43,14 @@ impl Kind {
         Kind::Full,
     ];
 
+    /// True for the PD+FMT laws (they evaluate fuzzy maps).
+    pub(crate) fn has_maps(self) -> bool {
+        matches!(
+            self,
+            Kind::FmtLowcost | Kind::FmtAccurate | Kind::FmtStructured
+        )
+    }
+
     /// The JSON key.
     pub(crate) fn key(self) -> &'static str {
         match self {

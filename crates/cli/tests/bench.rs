@@ -1,0 +1,106 @@
+//! `fuzzymap bench`: the JSON table has every controller and key, counts are integers, the
+//! paper's PD+MBT costs at least the careful one. Durations are never asserted.
+
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+const CONTROLLERS: [&str; 7] = [
+    "pd",
+    "mbt",
+    "mbt_paper",
+    "fmt_lowcost",
+    "fmt_accurate",
+    "fmt_structured",
+    "full",
+];
+const COUNTS: [&str; 5] = [
+    "flops",
+    "divisions",
+    "sqrts",
+    "transcendentals",
+    "comparisons",
+];
+
+fn bench(args: &[&str]) -> Output {
+    let out = Command::new(env!("CARGO_BIN_EXE_fuzzymap"))
+        .arg("bench")
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "fuzzymap bench {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+fn count(c: &Value, key: &str) -> u64 {
+    c[key]
+        .as_u64()
+        .unwrap_or_else(|| panic!("{key} is not a non-negative integer: {}", c[key]))
+}
+
+#[test]
+fn json_has_every_controller_key_and_consistent_counts() {
+    let out = bench(&["--json", "--quick"]);
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let obj = v.as_object().unwrap();
+    assert_eq!(obj.keys().collect::<Vec<_>>(), ["controllers"]);
+    let cs = &v["controllers"];
+    for name in CONTROLLERS {
+        let c = &cs[name];
+        assert!(c.is_object(), "controller {name} missing");
+        for key in ["ns_per_step", "ns_per_step_f32"] {
+            let ns = c[key].as_f64().unwrap_or(f64::NAN);
+            assert!(ns.is_finite() && ns >= 0.0, "{name}.{key} = {}", c[key]);
+        }
+        for key in COUNTS {
+            count(c, key);
+        }
+        assert_eq!(
+            count(c, "flops"),
+            count(c, "additions") + count(c, "multiplications"),
+            "{name}: flops = additions + multiplications"
+        );
+        // Every law computes p = FK(q): two sin_cos at least.
+        assert!(count(c, "flops") > 0, "{name}");
+        assert!(count(c, "transcendentals") >= 4, "{name}");
+    }
+    for name in ["mbt", "mbt_paper", "full"] {
+        // J⁻¹ p̈_r needs a division (1 / det J).
+        assert!(count(&cs[name], "divisions") > 0, "{name}");
+    }
+    for name in ["fmt_lowcost", "fmt_accurate", "fmt_structured"] {
+        // The radius ‖p‖ of the polar coordinates.
+        assert!(count(&cs[name], "sqrts") >= 1, "{name}");
+        assert!(cs[name]["map_ops"]["flops"].as_u64().unwrap() > 0, "{name}");
+    }
+    for key in COUNTS.iter().chain(&["additions", "multiplications"]) {
+        assert!(
+            count(&cs["mbt_paper"], key) >= count(&cs["mbt"], key),
+            "PD+MBT as the paper writes it must cost at least the careful one in {key}"
+        );
+    }
+    assert!(count(&cs["mbt_paper"], "flops") > count(&cs["mbt"], "flops"));
+}
+
+#[test]
+fn text_table_names_every_controller_and_the_verdict() {
+    let out = bench(&["--quick"]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    for label in [
+        "PD+MBT (careful)",
+        "PD+MBT (as the paper)",
+        "PD+FMT low cost",
+        "PD+FMT accurate",
+        "PD+FMT structured",
+        "full model",
+    ] {
+        assert!(text.contains(label), "missing {label} in\n{text}");
+    }
+    assert!(text.contains("assumed cycles"), "{text}");
+    assert!(text.contains("Goal every step"), "{text}");
+    assert!(text.contains("vs careful PD+MBT"), "{text}");
+}
