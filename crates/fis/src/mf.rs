@@ -263,3 +263,181 @@ impl<R: Real> MembershipFn<R> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_abs_diff_eq;
+
+    fn mf(name: &str, p: &[f64]) -> MembershipFn<f64> {
+        MembershipFn::from_parts(name, p).unwrap()
+    }
+
+    #[test]
+    fn trimf_formula_and_shoulders() {
+        let t = mf("trimf", &[1.0, 3.0, 7.0]);
+        for x in [-1.0, 1.0, 1.5, 2.0, 3.0, 4.0, 6.9, 7.0, 9.0] {
+            let f: f64 = ((x - 1.0) / 2.0).min((7.0 - x) / 4.0).max(0.0);
+            assert_abs_diff_eq!(t.eval(x), f, epsilon = 1e-15);
+        }
+        // a = b: left shoulder, 1 at the vertex, 0 left of it.
+        let l = mf("trimf", &[0.0, 0.0, 5.0]);
+        assert_abs_diff_eq!(l.eval(0.0), 1.0);
+        assert_abs_diff_eq!(l.eval(-0.1), 0.0);
+        assert_abs_diff_eq!(l.eval(2.5), 0.5);
+        // b = c: right shoulder.
+        let r = mf("trimf", &[5.0, 10.0, 10.0]);
+        assert_abs_diff_eq!(r.eval(10.0), 1.0);
+        assert_abs_diff_eq!(r.eval(10.1), 0.0);
+        assert_abs_diff_eq!(r.eval(7.5), 0.5);
+        // a = b = c: 1 only at the point.
+        let p = mf("trimf", &[2.0, 2.0, 2.0]);
+        assert_abs_diff_eq!(p.eval(2.0), 1.0);
+        assert_abs_diff_eq!(p.eval(2.0 + 1e-12), 0.0);
+    }
+
+    #[test]
+    fn trapmf_formula_and_shoulders() {
+        let t = mf("trapmf", &[0.0, 2.0, 4.0, 8.0]);
+        for (x, want) in [
+            (-1.0, 0.0),
+            (1.0, 0.5),
+            (2.0, 1.0),
+            (3.0, 1.0),
+            (6.0, 0.5),
+            (8.0, 0.0),
+        ] {
+            assert_abs_diff_eq!(t.eval(x), want, epsilon = 1e-15);
+        }
+        let s = mf("trapmf", &[0.0, 0.0, 0.3, 0.6]);
+        assert_abs_diff_eq!(s.eval(0.0), 1.0);
+        assert_abs_diff_eq!(s.eval(-0.01), 0.0);
+        assert_abs_diff_eq!(s.eval(0.45), 0.5, epsilon = 1e-15);
+        let e = mf("trapmf", &[0.3, 0.6, 1.0, 1.0]);
+        assert_abs_diff_eq!(e.eval(1.0), 1.0);
+        assert_abs_diff_eq!(e.eval(1.01), 0.0);
+        let p = mf("trapmf", &[1.0, 1.0, 1.0, 1.0]);
+        assert_abs_diff_eq!(p.eval(1.0), 1.0);
+        assert_abs_diff_eq!(p.eval(0.9), 0.0);
+    }
+
+    #[test]
+    fn gbellmf_formula_integer_and_fractional_b() {
+        for b in [2.0, 1.0, 3.0, 0.7, 2.5] {
+            let g = mf("gbellmf", &[1.5, b, 0.5]);
+            for x in [-3.0, 0.0, 0.5, 1.2, 2.0, 4.0] {
+                let f = 1.0 / (1.0 + ((x - 0.5) / 1.5_f64).abs().powf(2.0 * b));
+                assert_abs_diff_eq!(g.eval(x), f, epsilon = 1e-15);
+            }
+        }
+        assert_abs_diff_eq!(mf("gbellmf", &[1.0, 0.0, 0.0]).eval(0.0), 0.5);
+        assert_abs_diff_eq!(mf("gbellmf", &[1.0, -1.0, 0.0]).eval(0.0), 0.0);
+        assert_abs_diff_eq!(mf("gbellmf", &[-1.0, 2.0, 0.0]).eval(1.0), 0.5);
+    }
+
+    #[test]
+    fn gaussian_types() {
+        let g = mf("gaussmf", &[0.5, 1.0]);
+        assert_abs_diff_eq!(g.eval(1.0), 1.0);
+        assert_abs_diff_eq!(g.eval(2.0), (-2.0_f64).exp(), epsilon = 1e-15);
+        // c1 < c2: plateau of 1 between the centres.
+        let g2 = mf("gauss2mf", &[1.0, 0.0, 2.0, 3.0]);
+        assert_abs_diff_eq!(g2.eval(1.5), 1.0);
+        assert_abs_diff_eq!(g2.eval(-1.0), (-0.5_f64).exp(), epsilon = 1e-15);
+        assert_abs_diff_eq!(g2.eval(5.0), (-0.5_f64).exp(), epsilon = 1e-15);
+        // c1 > c2: both factors below 1 between the centres.
+        let g3 = mf("gauss2mf", &[1.0, 3.0, 1.0, 1.0]);
+        let f = (-0.5_f64).exp() * (-0.5_f64).exp();
+        assert_abs_diff_eq!(g3.eval(2.0), f, epsilon = 1e-15);
+    }
+
+    #[test]
+    fn sigmoid_types() {
+        let s = |x: f64, a: f64, c: f64| 1.0 / (1.0 + (-a * (x - c)).exp());
+        assert_abs_diff_eq!(mf("sigmf", &[2.0, 1.0]).eval(1.0), 0.5);
+        assert_abs_diff_eq!(
+            mf("sigmf", &[2.0, 1.0]).eval(1.7),
+            s(1.7, 2.0, 1.0),
+            epsilon = 1e-15
+        );
+        // dsigmf is |f1 − f2|: where f2 > f1 it is still positive.
+        let d = mf("dsigmf", &[3.0, -0.5, 12.0, 0.45]);
+        for x in [-1.0, 0.0, 0.5, 0.8, 1.0] {
+            let f = (s(x, 3.0, -0.5) - s(x, 12.0, 0.45)).abs();
+            assert_abs_diff_eq!(d.eval(x), f, epsilon = 1e-15);
+        }
+        assert!(d.eval(1.0) > 0.0 && s(1.0, 12.0, 0.45) > s(1.0, 3.0, -0.5));
+        let p = mf("psigmf", &[3.0, 5.5, -2.0, 8.5]);
+        assert_abs_diff_eq!(
+            p.eval(7.0),
+            s(7.0, 3.0, 5.5) * s(7.0, -2.0, 8.5),
+            epsilon = 1e-15
+        );
+    }
+
+    #[test]
+    fn spline_types_and_steps() {
+        let s = mf("smf", &[1.0, 3.0]);
+        for (x, want) in [
+            (0.0, 0.0),
+            (1.0, 0.0),
+            (1.5, 0.125),
+            (2.0, 0.5),
+            (2.5, 0.875),
+            (3.0, 1.0),
+            (4.0, 1.0),
+        ] {
+            assert_abs_diff_eq!(s.eval(x), want, epsilon = 1e-15);
+        }
+        let z = mf("zmf", &[1.0, 3.0]);
+        for x in [0.0, 1.2, 2.0, 2.7, 3.5] {
+            assert_abs_diff_eq!(z.eval(x), 1.0 - s.eval(x), epsilon = 1e-15);
+        }
+        // a >= b: a step at (a + b) / 2.
+        let st = mf("smf", &[3.0, 1.0]);
+        assert_abs_diff_eq!(st.eval(1.9), 0.0);
+        assert_abs_diff_eq!(st.eval(2.0), 1.0);
+        let zt = mf("zmf", &[2.0, 2.0]);
+        assert_abs_diff_eq!(zt.eval(2.0), 1.0);
+        assert_abs_diff_eq!(zt.eval(2.1), 0.0);
+        let p = mf("pimf", &[0.1, 0.5, 0.7, 1.3]);
+        for x in [0.0, 0.3, 0.6, 0.9, 1.2] {
+            let f = mf("smf", &[0.1, 0.5]).eval(x) * mf("zmf", &[0.7, 1.3]).eval(x);
+            assert_abs_diff_eq!(p.eval(x), f, epsilon = 1e-15);
+        }
+        assert_abs_diff_eq!(p.eval(0.6), 1.0);
+    }
+
+    #[test]
+    fn parameter_checks() {
+        assert!(mf("trimf", &[0.0, 2.0, 1.0]).check().is_err());
+        assert!(mf("trimf", &[0.0, 0.0, 0.0]).check().is_ok());
+        assert!(mf("trapmf", &[0.0, 2.0, 1.0, 3.0]).check().is_err());
+        assert!(mf("gbellmf", &[0.0, 2.0, 1.0]).check().is_err());
+        assert!(mf("gaussmf", &[0.0, 1.0]).check().is_err());
+        assert!(mf("gauss2mf", &[1.0, 1.0, 0.0, 1.0]).check().is_err());
+        assert!(mf("sigmf", &[f64::NAN, 1.0]).check().is_err());
+        assert!(mf("smf", &[3.0, 1.0]).check().is_ok());
+        assert_eq!(
+            MembershipFn::<f64>::from_parts("trimf", &[1.0]),
+            Err(Some(3))
+        );
+        assert_eq!(MembershipFn::<f64>::from_parts("bell", &[1.0]), Err(None));
+    }
+
+    #[cfg(feature = "std")]
+    #[test]
+    fn f32_and_counted_agree_with_f64() {
+        let g = mf("gbellmf", &[1.5, 2.0, 0.5]);
+        let g32: MembershipFn<f32> = g.cast();
+        assert!((f64::from(g32.eval(1.2)) - g.eval(1.2)).abs() < 1e-6);
+        let gc: MembershipFn<fuzzymap_real::Counted> = g.cast();
+        fuzzymap_real::OpCounts::reset();
+        let v = gc.eval(fuzzymap_real::Counted(1.2));
+        assert_abs_diff_eq!(v.0, g.eval(1.2));
+        let n = fuzzymap_real::OpCounts::read();
+        // b = 2 takes the multiplication path: no transcendental call.
+        assert_eq!(n.transcendentals, 0);
+        assert!(n.divisions == 2 && n.multiplications >= 3);
+    }
+}

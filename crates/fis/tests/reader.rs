@@ -481,3 +481,20 @@ fn errors_from_a_file_name_the_file() {
     assert!(e.contains("none.fis"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn old_matlab_zero_padding_is_dropped_with_a_warning() {
+    let text =
+        replaced("'gbellmf',[0.5 2 0]", "'gbellmf',[0.5 2 0 0]").replace("[0.5]", "[0.5 0 0]");
+    let (fis, w) = read_fis(&text).unwrap();
+    assert_eq!(fis, read_fis(BASE).unwrap().0);
+    assert_eq!(w.len(), 2);
+    assert_eq!(w[0].line, 25);
+    assert!(w[0].message.contains("padding"));
+    // Non-zero extras are an error.
+    assert_err(
+        &replaced("'gbellmf',[0.5 2 0]", "'gbellmf',[0.5 2 0 1]"),
+        25,
+        &["3 parameters for gbellmf, found 4"],
+    );
+}

@@ -363,6 +363,22 @@ fn warn_unknown(sec: &Section<'_>, warnings: &mut Vec<Warning>) {
     }
 }
 
+/// Old MATLAB versions padded parameter vectors with zeros to a common length: drop such
+/// trailing zeros beyond the `n` parameters the type takes, with a warning.
+fn unpad(params: &mut Vec<f64>, n: usize, e: &Entry<'_>, w: &mut Vec<Warning>) {
+    if params.len() > n && params[n..].iter().all(|v| *v == 0.0) {
+        w.push(Warning {
+            line: e.key.line,
+            message: format!(
+                "{}: {} parameters where the type takes {n}; the trailing zeros (old MATLAB padding) are ignored",
+                e.key.text,
+                params.len()
+            ),
+        });
+        params.truncate(n);
+    }
+}
+
 fn range(sec: &Section<'_>) -> Result<([f64; 2], usize), FisError> {
     let v = sec.require("Range")?;
     match v.list()?.as_slice() {
@@ -381,7 +397,10 @@ fn input(
     let mut terms = Vec::new();
     let mut mf_lines = Vec::new();
     for e in mf_entries(sec)? {
-        let (name, ty, params, pspan) = mf_value(e.value)?;
+        let (name, ty, mut params, pspan) = mf_value(e.value)?;
+        if let Some(n) = MembershipFn::<f64>::param_count(&ty) {
+            unpad(&mut params, n, &e, w);
+        }
         let mf = MembershipFn::from_parts(&ty, &params).map_err(|n| match n {
             Some(n) => pspan.error(format!("{n} parameters for {ty}, found {}", params.len())),
             None => e.value.error(format!(
@@ -407,6 +426,7 @@ fn input(
 
 fn output(
     sec: &Section<'_>,
+    n_in: usize,
     lines: &mut Lines,
     w: &mut Vec<Warning>,
 ) -> Result<OutputVariable<f64>, FisError> {
@@ -415,7 +435,12 @@ fn output(
     let mut terms = Vec::new();
     let mut mf_lines = Vec::new();
     for e in mf_entries(sec)? {
-        let (name, ty, params, pspan) = mf_value(e.value)?;
+        let (name, ty, mut params, pspan) = mf_value(e.value)?;
+        if ty.eq_ignore_ascii_case("constant") {
+            unpad(&mut params, 1, &e, w);
+        } else if ty.eq_ignore_ascii_case("linear") {
+            unpad(&mut params, n_in + 1, &e, w);
+        }
         let consequent = if ty.eq_ignore_ascii_case("constant") {
             match params.as_slice() {
                 [c] => Consequent::Constant(*c),
@@ -617,7 +642,7 @@ pub(super) fn read(text: &str) -> Result<(Fis<f64>, Vec<Warning>), FisError> {
         .collect::<Result<Vec<_>, _>>()?;
     let outputs = out_secs
         .iter()
-        .map(|sec| output(sec, &mut lines, &mut warnings))
+        .map(|sec| output(sec, inputs.len(), &mut lines, &mut warnings))
         .collect::<Result<Vec<_>, _>>()?;
     if secs.rules.is_none() {
         return Err(FisError::Missing {
