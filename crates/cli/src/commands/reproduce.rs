@@ -6,7 +6,6 @@ mod maps;
 mod output;
 mod progress;
 mod runs;
-mod setup;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -17,7 +16,8 @@ use fuzzymap_mapping::{train_all, Domain, MappingReport};
 use fuzzymap_report::{render, ReportData, TrajectoryFigure};
 
 use self::progress::Progress;
-use self::runs::{Run, CONTROLLERS};
+use self::runs::Run;
+use crate::experiment::{self, ControllerKind};
 
 /// Arguments of `fuzzymap reproduce`.
 #[derive(Debug, clap::Args)]
@@ -35,9 +35,38 @@ const POSE_TIMES: [f64; 4] = [0.0, 3.5, 7.0, 12.0];
 /// Sampling of the desired path for Fig. 5 and the trajectory margins (s).
 const PATH_STEP_S: f64 = 0.01;
 
+/// Simulates every controller, each in its own thread (the runs are independent and
+/// deterministic), in report order.
+///
+/// # Errors
+/// The first controller that cannot be built or whose run fails.
+fn simulate_all(exp: &experiment::Experiment, maps: &fuzzymap_mapping::MapSet) -> Result<Vec<Run>> {
+    let controllers = ControllerKind::ALL
+        .iter()
+        .map(|&k| Ok((k, experiment::controller(exp, k, maps)?)))
+        .collect::<Result<Vec<_>>>()?;
+    let trajectory: &(dyn fuzzymap_sim::Trajectory + Sync) = &*exp.trajectory;
+    let sim = &exp.sim;
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = controllers
+            .into_iter()
+            .map(|(k, mut c)| {
+                scope.spawn(move || runs::simulate(sim, trajectory, k.name(), &mut *c))
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| {
+                h.join()
+                    .map_err(|_| anyhow::anyhow!("a simulation thread panicked"))?
+            })
+            .collect()
+    })
+}
+
 /// Runs `fuzzymap reproduce`.
 pub(crate) fn run(args: Args) -> Result<ExitCode> {
-    let setup = setup::load(args.experiment.as_deref())?;
+    let setup = experiment::load(args.experiment.as_deref())?;
     let progress = Progress::new(4);
     let arm = Arm::new(setup.arm)?;
 
@@ -60,18 +89,8 @@ pub(crate) fn run(args: Args) -> Result<ExitCode> {
         .context("computing the mapping errors and margins")?;
     progress.done();
 
-    progress.step("simulating the controllers");
-    let mut done: Vec<Run> = Vec::new();
-    for name in CONTROLLERS {
-        progress.step(&format!("simulating {name}"));
-        let mut c = setup::controller(&setup, name, &trained.maps)?;
-        done.push(runs::simulate(
-            &setup.sim,
-            &*setup.trajectory,
-            name,
-            &mut *c,
-        )?);
-    }
+    progress.step("simulating pd, mbt, fmt_lowcost, fmt_accurate, fmt_structured, full");
+    let done = simulate_all(&setup, &trained.maps)?;
     progress.done();
 
     progress.step("drawing the report");

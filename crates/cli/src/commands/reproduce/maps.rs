@@ -26,6 +26,17 @@ pub(super) fn setup_label(setup: &str) -> String {
     }
 }
 
+/// Short label of a setup's matrix for the figure panels.
+fn panel_label(setup: &str, m: Matrix) -> String {
+    match setup {
+        "jt" => "Jᵀ angle-only".into(),
+        "jt_2d" => "Jᵀ 2-D".into(),
+        "bjinv_accurate" => "B·J⁻¹ accurate".into(),
+        "bjinv_lowcost" => "B·J⁻¹ low cost".into(),
+        other => format!("{other} {}", matrix_label(m)),
+    }
+}
+
 fn matrix_label(m: Matrix) -> &'static str {
     match m {
         Matrix::Jt => "Jᵀ",
@@ -213,11 +224,7 @@ pub(super) fn surfaces(
                     surface(title, m, &angles, &radii, exact_z(m, name)),
                 ));
             }
-            let label = if s.kind.matrices().len() > 1 {
-                format!("{} {}", setup_label(&s.name), matrix_label(m))
-            } else {
-                setup_label(&s.name)
-            };
+            let label = panel_label(&s.name, m);
             mapped.push(MapSurfaces {
                 setup: s.name.clone(),
                 matrix: m.as_str().into(),

@@ -10,12 +10,12 @@ use fuzzymap_report::Report;
 use serde_json::{json, Map, Value};
 
 use super::runs::Run;
-use super::setup::Setup;
+use crate::experiment::Experiment;
 
 /// Everything that goes into the output directory.
 #[derive(Debug)]
 pub(super) struct Outputs<'a> {
-    pub(super) setup: &'a Setup,
+    pub(super) setup: &'a Experiment,
     pub(super) maps: &'a MapSet,
     pub(super) mapping: &'a MappingReport,
     pub(super) runs: &'a [Run],

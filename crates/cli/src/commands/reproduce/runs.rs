@@ -7,16 +7,6 @@ use fuzzymap_control::Controller;
 use fuzzymap_report::{ArmPose, ControllerRun, TimeSeries, WindowMetrics};
 use fuzzymap_sim::{CsvLog, Recording, RunOutput, Simulator, Trajectory};
 
-/// The controllers `reproduce` runs, in report order.
-pub(super) const CONTROLLERS: [&str; 6] = [
-    "pd",
-    "mbt",
-    "fmt_lowcost",
-    "fmt_accurate",
-    "fmt_structured",
-    "full",
-];
-
 /// Human label of a controller.
 pub(super) fn label(name: &str) -> &'static str {
     match name {
@@ -49,7 +39,7 @@ pub(super) struct Run {
 /// The simulator's (unreachable trajectory, non-finite state, error bound, controller error).
 pub(super) fn simulate(
     sim: &Simulator,
-    trajectory: &dyn Trajectory,
+    trajectory: &(dyn Trajectory + Sync),
     name: &'static str,
     controller: &mut dyn Controller<f64>,
 ) -> Result<Run> {

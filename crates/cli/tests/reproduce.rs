@@ -1,0 +1,143 @@
+//! `fuzzymap reproduce` end to end on a short experiment: every output is there, with the
+//! keys of issue 5's summary.json, and the controllers keep the paper's ordering.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use serde_json::Value;
+
+/// The paper's experiment, shortened: 3 s of Eq. 19 and 3 training epochs per map.
+const SHORT: &str = r#"
+[trajectory]
+kind = "eq19"
+duration_s = 3.0
+
+[mapping.jt]
+epochs = 3
+[mapping.jt_2d]
+epochs = 3
+[mapping.bjinv_accurate]
+epochs = 3
+[mapping.bjinv_lowcost]
+epochs = 3
+[mapping.structured]
+epochs = 3
+"#;
+
+const CONTROLLERS: [&str; 6] = [
+    "pd",
+    "mbt",
+    "fmt_lowcost",
+    "fmt_accurate",
+    "fmt_structured",
+    "full",
+];
+
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn reproduce(dir: &Path, experiment: &str) -> std::process::Output {
+    let exp = dir.join("short.toml");
+    std::fs::write(&exp, experiment).unwrap();
+    Command::new(env!("CARGO_BIN_EXE_fuzzymap"))
+        .arg("reproduce")
+        .arg("--experiment")
+        .arg(&exp)
+        .arg("--out")
+        .arg(dir.join("out"))
+        .output()
+        .unwrap()
+}
+
+fn rms(summary: &Value, controller: &str) -> f64 {
+    summary["controllers"][controller]["rms_error_m"]
+        .as_f64()
+        .unwrap()
+}
+
+#[test]
+fn short_run_writes_every_output_in_order() {
+    let dir = scratch("reproduce_short");
+    let o = reproduce(&dir, SHORT);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "stderr: {stderr}");
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("6.01") && stdout.contains("3.77"), "{stdout}");
+    assert!(stderr.contains("training"), "progress on stderr: {stderr}");
+
+    let out = dir.join("out");
+    for f in ["summary.json", "report.html", "report.md", "maps/mapping.json"] {
+        assert!(out.join(f).is_file(), "missing {f}");
+    }
+    for s in ["jt", "jt_2d", "bjinv_accurate", "bjinv_lowcost"] {
+        for e in ["11", "12", "21", "22"] {
+            assert!(out.join(format!("maps/{s}/{e}.fis")).is_file(), "{s}/{e}");
+        }
+    }
+    for e in ["kt21", "kt22", "bk11", "bk12", "bk21", "bk22"] {
+        assert!(out.join(format!("maps/structured/{e}.fis")).is_file(), "{e}");
+    }
+    for c in CONTROLLERS {
+        let log = std::fs::read_to_string(out.join(c).join("log.csv")).unwrap();
+        let mut lines = log.lines();
+        assert_eq!(lines.next(), Some("t,q1,q2,qd1,qd2,tau1,tau2,x,y,xd,yd,e"));
+        assert_eq!(lines.count(), 3001, "{c}: one row per ms over 3 s");
+    }
+
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    for k in ["experiment", "controllers", "maps", "stability"] {
+        assert!(summary.get(k).is_some(), "summary.json lacks {k}");
+    }
+    for c in CONTROLLERS {
+        let m = &summary["controllers"][c];
+        for w in [m, &m["excl"]] {
+            for k in ["rms_error_m", "variance_m2", "max_error_m"] {
+                assert!(w[k].as_f64().is_some_and(f64::is_finite), "{c}.{k}");
+            }
+            for k in ["rms_torque_nm", "peak_torque_nm"] {
+                assert_eq!(w[k].as_array().map(Vec::len), Some(2), "{c}.{k}");
+            }
+        }
+    }
+    assert!(summary["maps"]["jt"]["11"]["max_abs_error"].is_number());
+    assert!(summary["maps"].get("stability").is_none());
+    assert!(summary["stability"]["bjinv_lowcost"].is_object());
+
+    // The paper's ordering: PD+MBT tracks better than PD, and so do the fuzzy versions.
+    let pd = rms(&summary, "pd");
+    assert!(rms(&summary, "mbt") < pd, "mbt {} vs pd {pd}", rms(&summary, "mbt"));
+    assert!(rms(&summary, "fmt_lowcost") < pd);
+    assert!(rms(&summary, "full") < rms(&summary, "mbt"));
+
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    for id in ["fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "tab-tracking"] {
+        assert!(html.contains(&format!("id=\"{id}\"")), "report lacks {id}");
+    }
+    assert!(!html.contains("http"));
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with('.'))
+        .collect();
+    assert!(leftovers.is_empty(), "temporary directories left: {leftovers:?}");
+}
+
+#[test]
+fn a_failed_run_leaves_the_previous_outputs() {
+    let dir = scratch("reproduce_failed");
+    let out = dir.join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    std::fs::write(out.join("keep.txt"), "previous run").unwrap();
+    let o = reproduce(&dir, "[simulation]\nsubsteps = 0\n");
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("substeps"));
+    assert_eq!(
+        std::fs::read_to_string(out.join("keep.txt")).unwrap(),
+        "previous run"
+    );
+}
