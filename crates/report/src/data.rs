@@ -154,6 +154,9 @@ pub struct Surface {
 pub struct MapSurfaces {
     /// Setup name (as in [`MapTable::setup`]).
     pub setup: String,
+    /// Which matrix the surfaces are elements of: `jt` (shown in Fig. 8) or `bjinv` (Fig. 9).
+    /// A structured setup provides both, as two entries.
+    pub matrix: String,
     /// Human label, e.g. `B·J⁻¹ low cost`.
     pub label: String,
     /// `(mapped, exact)` per element, on the same grid.

@@ -6,7 +6,9 @@ use serde::Serialize;
 use crate::data::{ControllerRun, MapSurfaces, ReportData, Surface};
 use crate::error::Result;
 use crate::paper::paper_tracking;
-use crate::plot::{bar_chart, heatmap, line_chart, palette, trajectory, Line, Scale};
+use crate::plot::{
+    bar_chart, heatmap, line_chart, palette, robust_range, trajectory, Line, Scale, YAxis,
+};
 
 /// Size of a full-width time chart (px).
 const WIDE: (u32, u32) = (900, 320);
@@ -81,10 +83,8 @@ pub fn figures(data: &ReportData) -> Result<Vec<Figure>> {
         out.push(fig6(&data.controllers)?);
         out.push(fig7(&data.controllers)?);
     }
-    let (jt, bj): (Vec<&MapSurfaces>, Vec<&MapSurfaces>) = data
-        .mapped_surfaces
-        .iter()
-        .partition(|m| m.setup.starts_with("jt"));
+    let (jt, bj): (Vec<&MapSurfaces>, Vec<&MapSurfaces>) =
+        data.mapped_surfaces.iter().partition(|m| m.matrix == "jt");
     if !jt.is_empty() {
         out.push(fig_maps(
             "fig8",
@@ -147,37 +147,31 @@ fn fig6(runs: &[ControllerRun]) -> Result<Figure> {
         .collect();
     let whole = line_chart(
         "fig6",
-        "Tracking error, whole run",
+        "Tracking error",
         ("t (s)", "e (mm)"),
         &lines,
-        1e3,
+        YAxis::linear(1e3),
         WIDE,
     )?;
-    // The same lines after the start transient, so the steady tracking is readable.
-    let tail: Vec<Line<'_>> = lines
-        .iter()
-        .map(|l| {
-            let k = l.x.partition_point(|&t| t < 0.5);
-            Line {
-                x: &l.x[k..],
-                y: &l.y[k.min(l.y.len())..],
-                ..*l
-            }
-        })
-        .collect();
+    let log = YAxis {
+        scale: 1e3,
+        log: true,
+        range: None,
+    };
     let zoom = line_chart(
         "fig6",
-        "Tracking error after the start transient (t ≥ 0.5 s)",
+        "Tracking error, logarithmic scale",
         ("t (s)", "e (mm)"),
-        &tail,
-        1e3,
+        &lines,
+        log,
         WIDE,
     )?;
     Ok(Figure {
         id: "fig6".into(),
         title: "Fig. 6 — Trajectory tracking errors".into(),
         caption: "Position error e(t) = ‖p_d − p‖ of every controller over the whole run \
-                  (top) and after the first 0.5 s (bottom). The paper's Fig. 6 shows PD, PD+MBT \
+                  (top), and on a logarithmic scale (bottom) where the errors of the complete \
+                  model-based law, orders of magnitude smaller, become visible. The paper's Fig. 6 shows PD, PD+MBT \
                   and PD+FMT measured on the robot; as there, PD+MBT tracks much better than \
                   PD. The spikes at 0 s and 10 s are Eq. 19's start from rest and its jump."
             .into(),
@@ -216,6 +210,23 @@ fn fig7(runs: &[ControllerRun]) -> Result<Figure> {
             })
             .collect::<Vec<_>>()
     };
+    // The torque axes leave out the few samples of the start and jump transients (0.4 %).
+    let torque_axis = |k: usize| YAxis {
+        scale: 1.0,
+        log: false,
+        range: robust_range(
+            runs.iter()
+                .flat_map(|r| {
+                    if k == 0 {
+                        &r.series.tau1
+                    } else {
+                        &r.series.tau2
+                    }
+                })
+                .copied(),
+            0.002,
+        ),
+    };
     let svgs = vec![
         bar_chart("fig7", "RMS error", "mm", &rms, 1e3, BAR)?,
         bar_chart("fig7", "Variance", "1e-6 m²", &var, 1e6, BAR)?,
@@ -225,7 +236,7 @@ fn fig7(runs: &[ControllerRun]) -> Result<Figure> {
             "Torque τ1",
             ("t (s)", "τ1 (N m)"),
             &tau(0),
-            1.0,
+            torque_axis(0),
             HALF,
         )?,
         line_chart(
@@ -233,7 +244,7 @@ fn fig7(runs: &[ControllerRun]) -> Result<Figure> {
             "Torque τ2",
             ("t (s)", "τ2 (N m)"),
             &tau(1),
-            1.0,
+            torque_axis(1),
             HALF,
         )?,
     ];
@@ -246,7 +257,9 @@ fn fig7(runs: &[ControllerRun]) -> Result<Figure> {
                   PD+FMT value for both fuzzy setups; MBT = PD+MBT, FMT-lc/-acc/-str = PD+FMT with \
                   the low-cost, accurate and structured maps, full = complete model-based \
                   law). Bottom: joint torques τ1 and τ2 (Fig. 7 \
-                  right). The simulated ideal plant has no unmodelled friction, so its errors \
+                  right; the axes are clipped to the central 99.6 % of the samples, so the start \
+                  and jump transients run off the top or bottom — their peaks are in the torque \
+                  table). The simulated ideal plant has no unmodelled friction, so its errors \
                   are smaller than the robot's; the ordering is what carries over."
             .into(),
         svgs,
@@ -315,7 +328,7 @@ fn fig10(runs: &[ControllerRun]) -> Result<Option<Figure>> {
             &title,
             ("t (s)", &format!("{axis} (m)")),
             &lines,
-            1.0,
+            YAxis::linear(1.0),
             HALF,
         )
     };
@@ -334,7 +347,7 @@ fn fig10(runs: &[ControllerRun]) -> Result<Option<Figure>> {
             "Tracking error",
             ("t (s)", "e (mm)"),
             &e,
-            1e3,
+            YAxis::linear(1e3),
             WIDE,
         )?,
     ];

@@ -139,7 +139,7 @@ pub(crate) fn heatmap(id: &str, s: &Surface, scale: Scale) -> Result<String> {
             format!("{} ({})", s.title, s.unit)
         };
         let mut chart = ChartBuilder::on(&left)
-            .caption(title, (FONT, 15))
+            .caption(title, (FONT, 13))
             .margin(6)
             .x_label_area_size(34)
             .y_label_area_size(52)

@@ -8,7 +8,7 @@ mod trajectory;
 
 pub(crate) use bars::bar_chart;
 pub(crate) use heatmap::{heatmap, Scale};
-pub(crate) use lines::{line_chart, Line};
+pub(crate) use lines::{line_chart, robust_range, Line, YAxis};
 pub(crate) use trajectory::trajectory;
 
 use plotters::style::RGBColor;

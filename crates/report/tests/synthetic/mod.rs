@@ -173,6 +173,7 @@ fn map_setup(setup: &str, label: &str, jt: bool, err: f64) -> (MapTable, MapSurf
     };
     let surf = MapSurfaces {
         setup: setup.into(),
+        matrix: if jt { "jt" } else { "bjinv" }.into(),
         label: label.into(),
         elements,
     };
