@@ -1,10 +1,40 @@
 //! The "how this compares with the paper" paragraphs, computed from the data.
 
 use crate::data::{ControllerRun, ReportData};
-use crate::paper::paper_tracking;
+use crate::paper::{paper_map_error, paper_tracking};
 
 fn find<'a>(runs: &'a [ControllerRun], name: &str) -> Option<&'a ControllerRun> {
     runs.iter().find(|r| r.name == name)
+}
+
+/// Which of fuzzymap's error measures the paper's Tables 3–5 are closer to, as a sentence.
+fn closest_error_kind(data: &ReportData) -> String {
+    let (mut d_rms, mut d_max, mut n) = (0.0, 0.0, 0_u32);
+    for t in &data.maps {
+        for r in &t.rows {
+            if let Some(p) = paper_map_error(&t.setup, &r.element) {
+                d_rms += ((r.rms_error - p) / p).abs();
+                d_max += ((r.max_abs_error - p) / p).abs();
+                n += 1;
+            }
+        }
+    }
+    if n == 0 {
+        return String::new();
+    }
+    let (d_rms, d_max) = (d_rms / f64::from(n), d_max / f64::from(n));
+    let (kind, d) = if d_rms <= d_max {
+        ("RMS", d_rms)
+    } else {
+        ("maximum absolute", d_max)
+    };
+    format!(
+        " Over the {n} elements with a paper value, the paper's numbers are closer to \
+         fuzzymap's {kind} errors (mean relative difference {:.0} %, against {:.0} % for the \
+         other measure).",
+        100.0 * d,
+        100.0 * d_rms.max(d_max)
+    )
 }
 
 /// The comparison with the paper, one paragraph per item: the ordering of the controllers as
@@ -36,9 +66,12 @@ pub(crate) fn findings(data: &ReportData) -> Vec<String> {
         }
         if let Some(full) = find(runs, "full") {
             out.push(format!(
-                "The complete model-based law (`full`, not in the paper) gives {:.3} mm: what \
-                 the paper's simplification of Eq. 10 (no Coriolis, friction or J̇ terms) costs.",
-                rms(full)
+                "The complete model-based law (`full`, not in the paper) gives {:.3} mm: the \
+                 terms Eq. 10 leaves out (Coriolis, friction, J̇) cost PD+MBT {:.3} mm of RMS \
+                 error in this simulation, far more than any fuzzy map changes it, which is why \
+                 PD+FMT stays close to PD+MBT, as the paper found.",
+                rms(full),
+                rms(mbt) - rms(full)
             ));
         }
     }
@@ -53,25 +86,45 @@ pub(crate) fn findings(data: &ReportData) -> Vec<String> {
         out.push(format!(
             "Simulated RMS error relative to the paper's: {}. The paper measured a real robot \
              with harmonic drives whose friction is significant and was not compensated (§6); \
-             fuzzymap simulates the ideal model of Eq. 4–7 with the viscous friction of \
-             Table 1 known to the plant only, and sensors without noise, delay or \
-             quantisation (all available as experiment options). The numbers are not \
-             expected to match to the digit; the ordering is.",
+             fuzzymap simulates the rigid-body model of Eq. 4–7 with Table 1's viscous \
+             friction (which no controller but `full` compensates), no Coriolis or friction \
+             model error, and sensors without noise, delay or quantisation (all available as \
+             experiment options). The numbers are not expected to match to the digit; the \
+             ordering is.",
             ratios.join(", ")
         ));
     }
-    out.push(
+    let transient = runs
+        .iter()
+        .filter(|r| r.excl.rms_error_m > 0.0)
+        .max_by(|a, b| {
+            let ra = a.whole.rms_error_m / a.excl.rms_error_m;
+            let rb = b.whole.rms_error_m / b.excl.rms_error_m;
+            ra.total_cmp(&rb)
+        });
+    let detail = transient.map_or_else(String::new, |r| {
+        format!(
+            " They matter most for {}: RMS {:.3} mm over the whole run, {:.3} mm without them \
+             (max {:.3} mm against {:.3} mm).",
+            r.label,
+            rms(r),
+            r.excl.rms_error_m * 1e3,
+            r.whole.max_error_m * 1e3,
+            r.excl.max_error_m * 1e3
+        )
+    });
+    out.push(format!(
         "Eq. 19 as printed starts with the arm at rest while |ṗ_d(0)| = 0.256 m/s, and jumps \
-         at t = 10 s (1.36 mm in position, 0.096 m/s in velocity). These transients set the \
-         maximum error; the \"w/o jumps\" columns leave out the 0.5 s after each."
-            .into(),
-    );
-    out.push(
+         at t = 10 s (1.36 mm in position, 0.096 m/s in velocity); the \"w/o jumps\" columns \
+         leave out the 0.5 s after each.{detail}"
+    ));
+    out.push(format!(
         "The paper's \"calculated error\" of Tables 3–5 is not defined; fuzzymap reports the \
-         maximum absolute and the RMS error of each element on a checking grid offset from the \
-         training grid, and the maximum relative to the element's range."
-            .into(),
-    );
+         maximum absolute and the RMS error of each element over a checking grid of the whole \
+         domain, and the maximum relative to the element's range. The ANFIS Editor the paper \
+         used reports a root-mean-square error.{}",
+        closest_error_kind(data)
+    ));
     out.extend(data.notes.iter().cloned());
     out
 }

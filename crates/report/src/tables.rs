@@ -123,7 +123,8 @@ pub(crate) fn map_table(m: &MapTable) -> Table {
     let caption = match paper {
         Some(t) => format!(
             "{} — mapping error on the checking grid, beside the paper's {t} \"calculated \
-             error\" (undefined there; it reads like a maximum absolute error)",
+             error\" (not defined there; the ANFIS Editor reports a root-mean-square error, \
+             so compare it with the RMS column)",
             m.title
         ),
         None => format!(
