@@ -67,7 +67,7 @@ fn simulate_all(exp: &experiment::Experiment, maps: &fuzzymap_mapping::MapSet) -
 /// Runs `fuzzymap reproduce`.
 pub(crate) fn run(args: Args) -> Result<ExitCode> {
     let setup = experiment::load(args.experiment.as_deref())?;
-    let progress = Progress::new(4);
+    let progress = Progress::new(5);
     let arm = Arm::new(setup.arm)?;
 
     progress.step("training the fuzzy maps");
@@ -93,6 +93,19 @@ pub(crate) fn run(args: Args) -> Result<ExitCode> {
     let done = simulate_all(&setup, &trained.maps)?;
     progress.done();
 
+    progress.step("counting and timing one step of every controller");
+    let mut notes = Vec::new();
+    let load = match crate::load::measure(&trained.maps, &crate::load::LoadOptions::quick()) {
+        Ok(t) => Some(t.to_report()),
+        Err(e) => {
+            notes.push(format!(
+                "The computational load could not be measured: {e:#}."
+            ));
+            None
+        }
+    };
+    progress.done();
+
     progress.step("drawing the report");
     let (exact_surfaces, mapped_surfaces) = maps::surfaces(&arm, &domain, &trained.maps)?;
     let poses = done.first().map_or_else(Vec::new, |r| {
@@ -115,8 +128,8 @@ pub(crate) fn run(args: Args) -> Result<ExitCode> {
             domain_radius_m: (d.radius_min_m, d.radius_max_m),
             poses,
         },
-        load: None,
-        notes: Vec::new(),
+        load,
+        notes,
     };
     let report = render(&data)?;
     let out = output::Outputs {
