@@ -4,7 +4,10 @@
 //!
 //! Run: `cargo bench -p fuzzymap-fis --bench eval -- --warm-up-time 1 --measurement-time 2`
 
-use std::hint::black_box;
+// criterion_group! generates an undocumented pub fn.
+#![allow(missing_docs)]
+
+use core::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use fuzzymap_fis::{read_fis, CompiledGrid, Fis, NoFirePolicy};

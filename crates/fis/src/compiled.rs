@@ -1,12 +1,14 @@
-//! The compiled fast path for grid-partitioned trimf systems (the paper's fuzzy maps).
+//! The compiled fast path for grid-partitioned systems (the paper's fuzzy maps).
 //!
-//! Method: every input's real line is cut at the trimf vertices into segments; in each
+//! Method: every trimf input's real line is cut at the vertices into segments; in each
 //! segment only a fixed, precomputed set of MFs can be non-zero (for ordered, overlapping
 //! MFs at most two). An evaluation locates each input's segment by binary search, computes
 //! only the active degrees, and visits only the rule combinations they span, reading the
-//! consequents from a table indexed by the combination (last input varying fastest). With
-//! the rules in grid order the sums run in the same order as in [`Fis::evaluate`], so the two
-//! paths give bit-identical results.
+//! consequents from a table indexed by the combination (last input varying fastest). Inputs
+//! with other MF types (gbellmf, gaussmf, …, never exactly zero) are "dense": all their MFs
+//! are active, and the path saves only the rule decoding. With the rules in grid order the
+//! sums run in the same order as in [`Fis::evaluate`], so both paths give bit-identical
+//! results.
 
 use alloc::vec;
 use alloc::vec::Vec;
@@ -20,37 +22,69 @@ use crate::model::{AndMethod, Connection, Consequent, Defuzz, Fis, MembershipFn}
 
 /// Most inputs the compiled path handles.
 pub const MAX_GRID_INPUTS: usize = 8;
-/// Most MFs of one input that may be non-zero at the same x.
+/// Most MFs of one trimf input that may be non-zero at the same x.
 pub const MAX_ACTIVE: usize = 4;
+/// Most active MFs over all inputs together (a dense input counts all its MFs).
+const MAX_TOTAL_ACTIVE: usize = 32;
 /// Most rule combinations (size of the consequent table).
 const MAX_COMBINATIONS: usize = 1 << 20;
 
-/// The MFs that may be non-zero in one segment of an input's line.
+/// The MFs that may be non-zero in one segment of a trimf input's line.
 #[derive(Debug, Clone, Copy)]
 struct Segment {
     len: u8,
     mf: [u16; MAX_ACTIVE],
 }
 
+/// How an input finds its active MFs.
+#[derive(Debug, Clone)]
+enum Active<R> {
+    /// trimf `[a b c]` per MF; sorted distinct vertices (segment j is
+    /// [breaks[j−1], breaks[j])); breaks.len() + 1 segments.
+    Segments {
+        tri: Vec<[R; 3]>,
+        breaks: Vec<R>,
+        segments: Vec<Segment>,
+    },
+    /// Every MF is active.
+    Dense(Vec<MembershipFn<R>>),
+}
+
 /// One input of a compiled grid.
 #[derive(Debug, Clone)]
 struct GridInput<R> {
-    /// trimf `[a b c]` of each MF.
-    mfs: Vec<[R; 3]>,
-    /// Sorted distinct vertices; segment j is [breaks[j−1], breaks[j]).
-    breaks: Vec<R>,
-    /// breaks.len() + 1 segments.
-    segments: Vec<Segment>,
+    active: Active<R>,
     /// Step of this input's MF index in the combination index.
     stride: usize,
+    /// The most MFs active at once.
+    max_active: usize,
+}
+
+fn not_compilable(reason: &'static str) -> FisError {
+    FisError::NotCompilable { reason }
 }
 
 impl<R: Real> GridInput<R> {
-    fn new(mfs: Vec<[R; 3]>, stride: usize) -> Result<Self> {
-        let mut breaks: Vec<R> = mfs.iter().flat_map(|p| p.iter().copied()).collect();
+    fn new(mfs: &[MembershipFn<R>], stride: usize) -> Result<Self> {
+        let tri: Option<Vec<[R; 3]>> = mfs
+            .iter()
+            .map(|m| match m {
+                MembershipFn::Trimf(p) => Some(*p),
+                _ => None,
+            })
+            .collect();
+        let Some(tri) = tri else {
+            return Ok(Self {
+                max_active: mfs.len(),
+                active: Active::Dense(mfs.to_vec()),
+                stride,
+            });
+        };
+        let mut breaks: Vec<R> = tri.iter().flat_map(|p| p.iter().copied()).collect();
         breaks.sort_by(|a, b| a.partial_cmp(b).unwrap_or(core::cmp::Ordering::Equal));
         breaks.dedup_by(|a, b| a == b);
         let mut segments = Vec::with_capacity(breaks.len() + 1);
+        let mut max_active = 0;
         for j in 0..=breaks.len() {
             // The segment [lo, hi): an MF can be non-zero there iff a <= lo and either
             // c > lo, or c == lo with a right shoulder (b == c, value 1 at x = c).
@@ -59,40 +93,80 @@ impl<R: Real> GridInput<R> {
                 mf: [0; MAX_ACTIVE],
             };
             if let Some(&lo) = j.checked_sub(1).and_then(|k| breaks.get(k)) {
-                for (m, &[a, b, c]) in mfs.iter().enumerate() {
+                for (m, &[a, b, c]) in tri.iter().enumerate() {
                     if a <= lo && (c > lo || (c == lo && b == c)) {
-                        let slot =
-                            seg.mf
-                                .get_mut(seg.len as usize)
-                                .ok_or(FisError::NotCompilable {
-                                    reason: "more than 4 MFs of one input overlap",
-                                })?;
-                        *slot = u16::try_from(m).map_err(|_| FisError::NotCompilable {
-                            reason: "too many MFs on one input",
-                        })?;
+                        let slot = seg
+                            .mf
+                            .get_mut(seg.len as usize)
+                            .ok_or(not_compilable("more than 4 MFs of one input overlap"))?;
+                        *slot = u16::try_from(m)
+                            .map_err(|_| not_compilable("too many MFs on one input"))?;
                         seg.len += 1;
                     }
                 }
             }
+            max_active = max_active.max(seg.len as usize);
             segments.push(seg);
         }
         Ok(Self {
-            mfs,
-            breaks,
-            segments,
+            active: Active::Segments {
+                tri,
+                breaks,
+                segments,
+            },
             stride,
+            max_active,
         })
+    }
+
+    /// Writes the active degrees μ and their combination offsets into `mu`/`off`; returns
+    /// how many.
+    #[inline]
+    fn degrees(&self, x: R, mu: &mut [R], off: &mut [usize]) -> usize {
+        let mut n = 0;
+        match &self.active {
+            Active::Segments {
+                tri,
+                breaks,
+                segments,
+            } => {
+                let j = breaks.partition_point(|b| *b <= x);
+                let Some(seg) = segments.get(j) else {
+                    return 0;
+                };
+                for &m in &seg.mf[..seg.len as usize] {
+                    let (Some(&[a, b, c]), Some(slot), Some(o)) =
+                        (tri.get(m as usize), mu.get_mut(n), off.get_mut(n))
+                    else {
+                        continue;
+                    };
+                    *slot = trimf(x, a, b, c);
+                    *o = m as usize * self.stride;
+                    n += 1;
+                }
+            }
+            Active::Dense(mfs) => {
+                for ((m, (slot, o)), mf) in mu.iter_mut().zip(off.iter_mut()).enumerate().zip(mfs) {
+                    *slot = mf.eval(x);
+                    *o = m * self.stride;
+                    n += 1;
+                }
+            }
+        }
+        n
     }
 }
 
 /// A grid-partitioned Sugeno system compiled for fast evaluation.
 ///
-/// Applies to: one output; all input MFs trimf; every combination of input MFs present exactly
-/// once as a rule (any order, any consequent code incl. 0 and shared output MFs); AND rules
-/// with `prod` (any connection for one input); all weights 1; constant and/or linear
-/// output MFs; at most [`MAX_GRID_INPUTS`] inputs and [`MAX_ACTIVE`] MFs of an input
-/// overlapping at any x. Gives the same numbers as [`Fis::evaluate`] (bit-identical when the
-/// rules are in grid order, last input varying fastest) and allocates nothing per evaluation.
+/// Applies to: one output; every combination of input MFs present exactly once as a rule (any
+/// order, any consequent code incl. 0 and shared output MFs); AND rules with `prod` (any
+/// connection for one input); all weights 1; constant and/or linear output MFs; at most
+/// [`MAX_GRID_INPUTS`] inputs. trimf inputs (at most [`MAX_ACTIVE`] MFs overlapping at any
+/// x) are evaluated through their active MFs only; inputs of other MF types have all their MFs
+/// active (at most 32 active MFs over all inputs). Gives the same numbers as
+/// [`Fis::evaluate`] (bit-identical when the rules are in grid order, last input varying
+/// fastest) and allocates nothing per evaluation.
 #[derive(Debug, Clone)]
 pub struct CompiledGrid<R> {
     inputs: Vec<GridInput<R>>,
@@ -103,10 +177,6 @@ pub struct CompiledGrid<R> {
     defuzz: Defuzz,
     midpoint: R,
     fis: Fis<R>,
-}
-
-fn not_compilable(reason: &'static str) -> FisError {
-    FisError::NotCompilable { reason }
 }
 
 impl<R: Real> CompiledGrid<R> {
@@ -144,14 +214,11 @@ impl<R: Real> CompiledGrid<R> {
         let mut stride = combos;
         for v in &fis.inputs {
             stride /= v.terms.len();
-            let mut mfs = Vec::with_capacity(v.terms.len());
-            for t in &v.terms {
-                match t.mf {
-                    MembershipFn::Trimf(p) => mfs.push(p),
-                    _ => return Err(not_compilable("an input MF that is not trimf")),
-                }
-            }
-            inputs.push(GridInput::new(mfs, stride)?);
+            let mfs: Vec<MembershipFn<R>> = v.terms.iter().map(|t| t.mf.clone()).collect();
+            inputs.push(GridInput::new(&mfs, stride)?);
+        }
+        if inputs.iter().map(|g| g.max_active).sum::<usize>() > MAX_TOTAL_ACTIVE {
+            return Err(not_compilable("more than 32 MFs active at once"));
         }
         let out = &fis.outputs[0];
         let all_constant = out
@@ -235,38 +302,23 @@ impl<R: Real> CompiledGrid<R> {
                 found: outputs.len(),
             });
         };
-        let mut mu = [[R::ZERO; MAX_ACTIVE]; MAX_GRID_INPUTS];
-        let mut off = [[0usize; MAX_ACTIVE]; MAX_GRID_INPUTS];
-        let mut cnt = [0usize; MAX_GRID_INPUTS];
+        let mut mu = [R::ZERO; MAX_TOTAL_ACTIVE];
+        let mut off = [0usize; MAX_TOTAL_ACTIVE];
+        let mut start = [0usize; MAX_GRID_INPUTS + 1];
         for (i, (gi, &x)) in self.inputs.iter().zip(inputs).enumerate() {
             if x.partial_cmp(&x).is_none() {
                 *out = R::from_f64(f64::NAN);
                 return Ok(Firing { fired: true });
             }
-            let j = gi.breaks.partition_point(|b| *b <= x);
-            let seg = gi.segments.get(j).copied().unwrap_or(Segment {
-                len: 0,
-                mf: [0; MAX_ACTIVE],
-            });
-            for &m in &seg.mf[..seg.len as usize] {
-                let Some(&[a, b, c]) = gi.mfs.get(m as usize) else {
-                    continue;
-                };
-                mu[i][cnt[i]] = trimf(x, a, b, c);
-                off[i][cnt[i]] = m as usize * gi.stride;
-                cnt[i] += 1;
+            let s = start[i];
+            let k = gi.degrees(x, &mut mu[s..], &mut off[s..]);
+            if k == 0 {
+                let out = core::slice::from_mut(out);
+                return finish(out, R::ZERO, self.defuzz, policy, |_| self.midpoint);
             }
-            if cnt[i] == 0 {
-                return finish(
-                    core::slice::from_mut(out),
-                    R::ZERO,
-                    self.defuzz,
-                    policy,
-                    |_| self.midpoint,
-                );
-            }
+            start[i + 1] = s + k;
         }
-        let (num, den) = self.accumulate(inputs, &mu, &off, &cnt);
+        let (num, den) = self.accumulate(inputs, &mu, &off, &start);
         *out = num;
         finish(core::slice::from_mut(out), den, self.defuzz, policy, |_| {
             self.midpoint
@@ -278,24 +330,22 @@ impl<R: Real> CompiledGrid<R> {
     fn accumulate(
         &self,
         x: &[R],
-        mu: &[[R; MAX_ACTIVE]; MAX_GRID_INPUTS],
-        off: &[[usize; MAX_ACTIVE]; MAX_GRID_INPUTS],
-        cnt: &[usize; MAX_GRID_INPUTS],
+        mu: &[R; MAX_TOTAL_ACTIVE],
+        off: &[usize; MAX_TOTAL_ACTIVE],
+        start: &[usize; MAX_GRID_INPUTS + 1],
     ) -> (R, R) {
         let n = self.inputs.len();
-        let mut pos = [0usize; MAX_GRID_INPUTS];
+        // pos[j]: index into mu/off of input j's current MF (from start[j] to start[j+1]).
+        let mut pos = *start;
         let mut pw = [R::ONE; MAX_GRID_INPUTS + 1];
         let mut po = [0usize; MAX_GRID_INPUTS + 1];
         let (mut num, mut den) = (R::ZERO, R::ZERO);
         let mut from = 0;
         loop {
             for j in from..n {
-                pw[j + 1] = if j == 0 {
-                    mu[0][pos[0]]
-                } else {
-                    pw[j] * mu[j][pos[j]]
-                };
-                po[j + 1] = po[j] + off[j][pos[j]];
+                let p = pos[j];
+                pw[j + 1] = if j == 0 { mu[p] } else { pw[j] * mu[p] };
+                po[j + 1] = po[j] + off[p];
             }
             let w = pw[n];
             let o = po[n] * self.width;
@@ -316,10 +366,10 @@ impl<R: Real> CompiledGrid<R> {
                 }
                 i -= 1;
                 pos[i] += 1;
-                if pos[i] < cnt[i] {
+                if pos[i] < start[i + 1] {
                     break;
                 }
-                pos[i] = 0;
+                pos[i] = start[i];
             }
             from = i;
         }

@@ -104,15 +104,21 @@ fn every_set_matches_expected_on_every_path() {
 }
 
 #[test]
-fn evaluator_picks_the_compiled_path_for_trimf_grids_only() {
+fn evaluator_picks_the_compiled_path_for_prod_grids_only() {
     for set in sets() {
         let ev = Evaluator::new(set.fis.clone()).unwrap();
-        let trimf_grid = set.name.starts_with("t02") || set.name.starts_with("t12");
-        let gbell = set.name.starts_with("t03");
-        if trimf_grid {
+        let prefix = &set.name[..3];
+        // Full grids, AND prod, weights 1, one output: trimf (t01, t02, t09, t11, t12) and
+        // dense gbellmf/gaussmf (t03, t04, t08, t10, t14) layouts.
+        let compiled = [
+            "t01", "t02", "t03", "t04", "t08", "t09", "t10", "t11", "t12", "t14",
+        ];
+        // min AND (t05, t06), weights/NOT/OR (t07, t18, t20), several outputs (t19).
+        let general = ["t05", "t06", "t07", "t18", "t19", "t20"];
+        if compiled.contains(&prefix) {
             assert_eq!(ev.path(), EvalPath::Compiled, "{}", set.name);
         }
-        if gbell {
+        if general.contains(&prefix) {
             assert_eq!(ev.path(), EvalPath::General, "{}", set.name);
         }
     }

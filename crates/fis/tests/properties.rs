@@ -154,9 +154,10 @@ fn any_grid(max_inputs: usize) -> impl Strategy<Value = Fis<f64>> {
                 any::<bool>(),
                 any::<bool>(),
                 any::<u64>(),
+                any::<bool>(),
             )
         })
-        .prop_map(|(ins, linear, wtsum, seed)| {
+        .prop_map(|(ins, linear, wtsum, seed, dense)| {
             let n = ins.len();
             let inputs: Vec<InputVariable<f64>> = ins
                 .into_iter()
@@ -178,6 +179,16 @@ fn any_grid(max_inputs: usize) -> impl Strategy<Value = Fis<f64>> {
                     }
                     if shoulders[1] {
                         terms[k - 1].mf = MembershipFn::Trimf([v[k - 1], v[k], v[k]]);
+                    }
+                    if dense && start < 0.0 {
+                        // A gbellmf input instead (all MFs active on the compiled path).
+                        for t in &mut terms {
+                            let [a, b, c] = match t.mf {
+                                MembershipFn::Trimf(p) => p,
+                                _ => unreachable!(),
+                            };
+                            t.mf = MembershipFn::Gbellmf([(c - a).max(0.1) / 2.0, 2.0, b]);
+                        }
                     }
                     InputVariable {
                         name: "x".into(),

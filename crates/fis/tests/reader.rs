@@ -128,7 +128,7 @@ fn names_with_spaces_duplicate_names_zero_range() {
         fis.inputs[0].terms[1].mf,
         MembershipFn::Trimf([0.0, 10.0, 20.0])
     );
-    assert_eq!(fis.inputs[1].range, [0.0, 0.0]);
+    assert!(fis.inputs[1].range.iter().all(|v| *v == 0.0));
 }
 
 #[test]
