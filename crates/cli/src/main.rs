@@ -5,6 +5,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod commands;
+mod experiment;
 mod load;
 
 /// fuzzymap: fuzzy mapping of dynamic functions to control robot manipulators in the

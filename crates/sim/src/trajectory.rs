@@ -205,8 +205,8 @@ impl Circle {
         phase: f64,
         duration: f64,
     ) -> Result<Self> {
-        finite("trajectory.center", center[0])?;
-        finite("trajectory.center", center[1])?;
+        finite("trajectory.center_m", center[0])?;
+        finite("trajectory.center_m", center[1])?;
         finite_positive("trajectory.radius_m", radius)?;
         finite_positive("trajectory.period_s", period)?;
         finite("trajectory.phase_rad", phase)?;
@@ -261,7 +261,7 @@ impl Line {
     /// shorter than the move time.
     pub fn new(start: Vec2<f64>, end: Vec2<f64>, move_time: f64, duration: f64) -> Result<Self> {
         for v in start.iter().chain(end.iter()) {
-            finite("trajectory.start/end", *v)?;
+            finite("trajectory.start_m / end_m", *v)?;
         }
         finite_positive("trajectory.move_time_s", move_time)?;
         if !(duration.is_finite() && duration >= move_time) {

@@ -1,0 +1,62 @@
+//! Turns a TOML / serde error into "`key.path`: message (line L, column C)".
+
+/// The key path at byte `offset` of `text`: the last `[section]` header before it and the
+/// key(s) on its line (inline tables included: `pd = { kp = … }` → `controllers.pd.kp`).
+pub(super) fn key_path(text: &str, offset: usize) -> String {
+    let offset = offset.min(text.len());
+    let line_start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let section = text[..line_start]
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| l.starts_with('['))
+        .map(|l| {
+            let end = l.find(']').unwrap_or(l.len());
+            l[..end].trim_start_matches('[').trim().to_string()
+        });
+    let line = &text[line_start..offset];
+    let line = line.split('#').next().unwrap_or("");
+    let mut keys: Vec<String> = Vec::new();
+    if !line.trim_start().starts_with('[') {
+        // Every `name =` before the offset that is still open (not closed by `,` or `}`).
+        for part in line.split('{') {
+            let seg = part.rsplit(',').next().unwrap_or(part);
+            if let Some(eq) = seg.find('=') {
+                let k = seg[..eq].trim().trim_matches('"');
+                if !k.is_empty() {
+                    keys.push(k.to_string());
+                }
+            }
+        }
+        // A span on the key itself (unknown field): the key is after the last separator.
+        if keys.is_empty() {
+            let tail = text[offset..].lines().next().unwrap_or("");
+            let k = tail.split(['=', ',', '}']).next().unwrap_or("").trim();
+            if !k.is_empty() {
+                keys.push(k.trim_matches('"').to_string());
+            }
+        }
+    }
+    let mut path: Vec<String> = section.into_iter().filter(|s| !s.is_empty()).collect();
+    path.extend(keys);
+    path.join(".")
+}
+
+/// A one-line description of a TOML error: key path, message, line and column.
+pub(super) fn describe(e: &toml::de::Error, text: &str) -> String {
+    let msg = e.message().trim().replace('\n', " ");
+    match e.span() {
+        Some(span) => {
+            let before = &text[..span.start.min(text.len())];
+            let line = before.matches('\n').count() + 1;
+            let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+            let key = key_path(text, span.start);
+            if key.is_empty() {
+                format!("{msg} (line {line}, column {col})")
+            } else {
+                format!("`{key}`: {msg} (line {line}, column {col})")
+            }
+        }
+        None => msg,
+    }
+}
