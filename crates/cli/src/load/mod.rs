@@ -37,7 +37,7 @@ pub(crate) mod cost;
 mod render;
 pub(crate) mod setup;
 
-use std::hint::black_box;
+use core::hint::black_box;
 use std::time::Instant;
 
 use anyhow::Context;

@@ -1,6 +1,6 @@
 //! The load table as text, as JSON (`fuzzymap bench --json`) and as the report's hook type.
 
-use std::fmt::Write as _;
+use core::fmt::Write as _;
 
 use fuzzymap_real::OpCounts;
 use serde_json::{json, Map, Value};
