@@ -29,11 +29,37 @@ const MAX_TOTAL_ACTIVE: usize = 32;
 /// Most rule combinations (size of the consequent table).
 const MAX_COMBINATIONS: usize = 1 << 20;
 
+/// How one active trimf is computed inside a segment: within a segment each trimf is a
+/// single edge, and that edge's formula is exactly the value `trimf` returns there.
+#[derive(Debug, Clone, Copy)]
+enum Edge {
+    /// (x − a) / (b − a).
+    Rising,
+    /// (c − x) / (c − b).
+    Falling,
+    /// Degenerate (a right shoulder ending at the segment start, a point MF): full `trimf`.
+    Full,
+}
+
+/// An active MF of a segment.
+#[derive(Debug, Clone, Copy)]
+struct Piece<R> {
+    edge: Edge,
+    /// a (rising) or c (falling).
+    p: R,
+    /// b − a (rising) or c − b (falling), exactly as `trimf` computes it.
+    d: R,
+    /// The trimf parameters, for [`Edge::Full`].
+    abc: [R; 3],
+    /// MF index × stride: the MF's offset in the combination index.
+    off: usize,
+}
+
 /// The MFs that may be non-zero in one segment of a trimf input's line.
 #[derive(Debug, Clone, Copy)]
-struct Segment {
+struct Segment<R> {
     len: u8,
-    mf: [u16; MAX_ACTIVE],
+    piece: [Piece<R>; MAX_ACTIVE],
 }
 
 /// How an input finds its active MFs.
@@ -42,9 +68,8 @@ enum Active<R> {
     /// trimf `[a b c]` per MF; sorted distinct vertices (segment j is
     /// [breaks[j−1], breaks[j])); breaks.len() + 1 segments.
     Segments {
-        tri: Vec<[R; 3]>,
         breaks: Vec<R>,
-        segments: Vec<Segment>,
+        segments: Vec<Segment<R>>,
     },
     /// Every MF is active.
     Dense(Vec<MembershipFn<R>>),
@@ -88,19 +113,42 @@ impl<R: Real> GridInput<R> {
         for j in 0..=breaks.len() {
             // The segment [lo, hi): an MF can be non-zero there iff a <= lo and either
             // c > lo, or c == lo with a right shoulder (b == c, value 1 at x = c).
+            let empty = Piece {
+                edge: Edge::Full,
+                p: R::ZERO,
+                d: R::ONE,
+                abc: [R::ZERO; 3],
+                off: 0,
+            };
             let mut seg = Segment {
                 len: 0,
-                mf: [0; MAX_ACTIVE],
+                piece: [empty; MAX_ACTIVE],
             };
-            if let Some(&lo) = j.checked_sub(1).and_then(|k| breaks.get(k)) {
+            let lo = j.checked_sub(1).and_then(|k| breaks.get(k)).copied();
+            let hi = breaks.get(j).copied();
+            if let Some(lo) = lo {
                 for (m, &[a, b, c]) in tri.iter().enumerate() {
                     if a <= lo && (c > lo || (c == lo && b == c)) {
                         let slot = seg
-                            .mf
+                            .piece
                             .get_mut(seg.len as usize)
                             .ok_or(not_compilable("more than 4 MFs of one input overlap"))?;
-                        *slot = u16::try_from(m)
-                            .map_err(|_| not_compilable("too many MFs on one input"))?;
+                        // In [lo, hi) with a <= lo < c: hi <= b means the rising edge (b is
+                        // a vertex, so the segment lies on one side of it), lo >= b falling.
+                        let (edge, p, d) = if c == lo || a == c {
+                            (Edge::Full, R::ZERO, R::ONE)
+                        } else if hi.is_some_and(|h| h <= b) {
+                            (Edge::Rising, a, b - a)
+                        } else {
+                            (Edge::Falling, c, c - b)
+                        };
+                        *slot = Piece {
+                            edge,
+                            p,
+                            d,
+                            abc: [a, b, c],
+                            off: m * stride,
+                        };
                         seg.len += 1;
                     }
                 }
@@ -109,11 +157,7 @@ impl<R: Real> GridInput<R> {
             segments.push(seg);
         }
         Ok(Self {
-            active: Active::Segments {
-                tri,
-                breaks,
-                segments,
-            },
+            active: Active::Segments { breaks, segments },
             stride,
             max_active,
         })
@@ -125,23 +169,22 @@ impl<R: Real> GridInput<R> {
     fn degrees(&self, x: R, mu: &mut [R], off: &mut [usize]) -> usize {
         let mut n = 0;
         match &self.active {
-            Active::Segments {
-                tri,
-                breaks,
-                segments,
-            } => {
+            Active::Segments { breaks, segments } => {
                 let j = breaks.partition_point(|b| *b <= x);
                 let Some(seg) = segments.get(j) else {
                     return 0;
                 };
-                for &m in &seg.mf[..seg.len as usize] {
-                    let (Some(&[a, b, c]), Some(slot), Some(o)) =
-                        (tri.get(m as usize), mu.get_mut(n), off.get_mut(n))
-                    else {
-                        continue;
+                let pieces = &seg.piece[..seg.len as usize];
+                for ((pc, slot), o) in pieces.iter().zip(mu.iter_mut()).zip(off.iter_mut()) {
+                    *slot = match pc.edge {
+                        Edge::Rising => (x - pc.p) / pc.d,
+                        Edge::Falling => (pc.p - x) / pc.d,
+                        Edge::Full => {
+                            let [a, b, c] = pc.abc;
+                            trimf(x, a, b, c)
+                        }
                     };
-                    *slot = trimf(x, a, b, c);
-                    *o = m as usize * self.stride;
+                    *o = pc.off;
                     n += 1;
                 }
             }
@@ -325,6 +368,19 @@ impl<R: Real> CompiledGrid<R> {
         })
     }
 
+    /// The rule output z of combination `combo` at `x`.
+    #[inline(always)]
+    fn z(&self, combo: usize, x: &[R]) -> R {
+        let o = combo * self.width;
+        if self.width == 1 {
+            self.table.get(o).copied().unwrap_or(R::ZERO)
+        } else {
+            self.table
+                .get(o..o + self.width)
+                .map_or(R::ZERO, |p| linear(p, x))
+        }
+    }
+
     /// Σ w z and Σ w over the active combinations (odometer, last input fastest).
     #[inline]
     fn accumulate(
@@ -335,11 +391,23 @@ impl<R: Real> CompiledGrid<R> {
         start: &[usize; MAX_GRID_INPUTS + 1],
     ) -> (R, R) {
         let n = self.inputs.len();
+        let (mut num, mut den) = (R::ZERO, R::ZERO);
+        if n == 2 {
+            // The paper's maps: two nested loops, same order and products as the odometer.
+            for p0 in start[0]..start[1] {
+                let (w0, o0) = (mu[p0], off[p0]);
+                for p1 in start[1]..start[2] {
+                    let w = w0 * mu[p1];
+                    den += w;
+                    num += w * self.z(o0 + off[p1], x);
+                }
+            }
+            return (num, den);
+        }
         // pos[j]: index into mu/off of input j's current MF (from start[j] to start[j+1]).
         let mut pos = *start;
         let mut pw = [R::ONE; MAX_GRID_INPUTS + 1];
         let mut po = [0usize; MAX_GRID_INPUTS + 1];
-        let (mut num, mut den) = (R::ZERO, R::ZERO);
         let mut from = 0;
         loop {
             for j in from..n {
@@ -348,16 +416,8 @@ impl<R: Real> CompiledGrid<R> {
                 po[j + 1] = po[j] + off[p];
             }
             let w = pw[n];
-            let o = po[n] * self.width;
-            let z = if self.width == 1 {
-                self.table.get(o).copied().unwrap_or(R::ZERO)
-            } else {
-                self.table
-                    .get(o..o + self.width)
-                    .map_or(R::ZERO, |p| linear(p, x))
-            };
             den += w;
-            num += w * z;
+            num += w * self.z(po[n], x);
             // Advance the odometer.
             let mut i = n;
             loop {
