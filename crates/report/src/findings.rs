@@ -86,10 +86,10 @@ pub(crate) fn findings(data: &ReportData) -> Vec<String> {
         out.push(format!(
             "Simulated RMS error relative to the paper's: {}. The paper measured a real robot \
              with harmonic drives whose friction is significant and was not compensated (§6); \
-             fuzzymap simulates the rigid-body model of Eq. 4–7 with Table 1's viscous \
-             friction (which no controller but `full` compensates), no Coriolis or friction \
-             model error, and sensors without noise, delay or quantisation (all available as \
-             experiment options). The numbers are not expected to match to the digit; the \
+             fuzzymap simulates a plant identical to the controllers' model (Eq. 4–7 with \
+             Table 1's viscous friction, which no controller but `full` compensates) and \
+             sensors without noise, delay or quantisation (each of these is an experiment \
+             option). The numbers are not expected to match to the digit; the \
              ordering is.",
             ratios.join(", ")
         ));
@@ -125,6 +125,28 @@ pub(crate) fn findings(data: &ReportData) -> Vec<String> {
          used reports a root-mean-square error.{}",
         closest_error_kind(data)
     ));
+    if let Some(l) = &data.load {
+        let fastest = |pat: &str| {
+            l.rows
+                .iter()
+                .filter(|r| r.controller.contains(pat))
+                .min_by(|a, b| a.ns_per_step.total_cmp(&b.ns_per_step))
+        };
+        if let (Some(m), Some(f)) = (fastest("MBT"), fastest("FMT")) {
+            out.push(format!(
+                "Computational load (§6.2): on this machine one {} step takes {:.0} ns and the \
+                 cheapest fuzzy step ({}) {:.0} ns ({:.1}×). The paper's claim that the maps \
+                 reduce the load assumes a processor on which the model's trigonometry and \
+                 matrix algebra are expensive; the operation counts in the load table show \
+                 what each step needs on any processor.",
+                m.controller,
+                m.ns_per_step,
+                f.controller,
+                f.ns_per_step,
+                f.ns_per_step / m.ns_per_step
+            ));
+        }
+    }
     out.extend(data.notes.iter().cloned());
     out
 }
