@@ -66,11 +66,19 @@ fn short_run_writes_every_output_in_order() {
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "stderr: {stderr}");
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert!(stdout.contains("6.01") && stdout.contains("3.77"), "{stdout}");
+    assert!(
+        stdout.contains("6.01") && stdout.contains("3.77"),
+        "{stdout}"
+    );
     assert!(stderr.contains("training"), "progress on stderr: {stderr}");
 
     let out = dir.join("out");
-    for f in ["summary.json", "report.html", "report.md", "maps/mapping.json"] {
+    for f in [
+        "summary.json",
+        "report.html",
+        "report.md",
+        "maps/mapping.json",
+    ] {
         assert!(out.join(f).is_file(), "missing {f}");
     }
     for s in ["jt", "jt_2d", "bjinv_accurate", "bjinv_lowcost"] {
@@ -79,7 +87,10 @@ fn short_run_writes_every_output_in_order() {
         }
     }
     for e in ["kt21", "kt22", "bk11", "bk12", "bk21", "bk22"] {
-        assert!(out.join(format!("maps/structured/{e}.fis")).is_file(), "{e}");
+        assert!(
+            out.join(format!("maps/structured/{e}.fis")).is_file(),
+            "{e}"
+        );
     }
     for c in CONTROLLERS {
         let log = std::fs::read_to_string(out.join(c).join("log.csv")).unwrap();
@@ -110,12 +121,25 @@ fn short_run_writes_every_output_in_order() {
 
     // The paper's ordering: PD+MBT tracks better than PD, and so do the fuzzy versions.
     let pd = rms(&summary, "pd");
-    assert!(rms(&summary, "mbt") < pd, "mbt {} vs pd {pd}", rms(&summary, "mbt"));
+    assert!(
+        rms(&summary, "mbt") < pd,
+        "mbt {} vs pd {pd}",
+        rms(&summary, "mbt")
+    );
     assert!(rms(&summary, "fmt_lowcost") < pd);
     assert!(rms(&summary, "full") < rms(&summary, "mbt"));
 
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
-    for id in ["fig4", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "tab-tracking"] {
+    for id in [
+        "fig4",
+        "fig5",
+        "fig6",
+        "fig7",
+        "fig8",
+        "fig9",
+        "fig10",
+        "tab-tracking",
+    ] {
         assert!(html.contains(&format!("id=\"{id}\"")), "report lacks {id}");
     }
     assert!(!html.contains("http"));
@@ -124,7 +148,10 @@ fn short_run_writes_every_output_in_order() {
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .filter(|n| n.starts_with('.'))
         .collect();
-    assert!(leftovers.is_empty(), "temporary directories left: {leftovers:?}");
+    assert!(
+        leftovers.is_empty(),
+        "temporary directories left: {leftovers:?}"
+    );
 }
 
 #[test]
