@@ -72,7 +72,38 @@ enum Active<R> {
         segments: Vec<Segment<R>>,
     },
     /// Every MF is active.
-    Dense(Vec<MembershipFn<R>>),
+    Dense(Vec<DenseMf<R>>),
+}
+
+/// An MF of a dense input.
+#[derive(Debug, Clone)]
+enum DenseMf<R> {
+    /// gbellmf with b = 2 (grid-initialised ANFIS maps): 1 / (1 + (((x−c)/a)²)²), the very
+    /// operations `gbellmf` performs for b = 2.
+    Bell2 { a: R, c: R },
+    /// Any other MF.
+    Any(MembershipFn<R>),
+}
+
+impl<R: Real> DenseMf<R> {
+    fn new(mf: &MembershipFn<R>) -> Self {
+        match *mf {
+            MembershipFn::Gbellmf([a, b, c]) if b == R::from_f64(2.0) => Self::Bell2 { a, c },
+            _ => Self::Any(mf.clone()),
+        }
+    }
+
+    #[inline(always)]
+    fn eval(&self, x: R) -> R {
+        match self {
+            Self::Bell2 { a, c } => {
+                let u = (x - *c) / *a;
+                let t = u * u;
+                R::ONE / (R::ONE + t * t)
+            }
+            Self::Any(mf) => mf.eval(x),
+        }
+    }
 }
 
 /// One input of a compiled grid.
@@ -101,7 +132,7 @@ impl<R: Real> GridInput<R> {
         let Some(tri) = tri else {
             return Ok(Self {
                 max_active: mfs.len(),
-                active: Active::Dense(mfs.to_vec()),
+                active: Active::Dense(mfs.iter().map(DenseMf::new).collect()),
                 stride,
             });
         };
