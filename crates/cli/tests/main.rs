@@ -4,3 +4,4 @@ mod anfis;
 mod bench;
 mod eval;
 mod reproduce;
+mod train;

@@ -244,7 +244,8 @@ impl MappingReport {
     /// `mapping.json`: `{"<setup>": {"<element>": {"max_abs_error", "rms_error",
     /// "max_rel_error", "rms_rel_error"}}, …, "stability": {"<setup>": {"psi2_min_eig" (Jᵀ) /
     /// "psi1_min_eig" (B J⁻¹), "psiN_worst": [angle, radius], "worst": [angle, radius] (of
-    /// the smallest margin), "holds"}}}`. Angles in rad, radii in m.
+    /// the smallest margin), "holds", and "trajectory": {the same along the positions given}}}}`.
+    /// Angles in rad, radii in m.
     pub fn to_json(&self) -> Value {
         let mut top = Map::new();
         let mut stab = Map::new();
@@ -256,7 +257,11 @@ impl MappingReport {
                 }
             }
             top.insert(s.name.clone(), Value::Object(elems));
-            stab.insert(s.name.clone(), margins_json(&s.margins));
+            let mut m = margins_json(&s.margins);
+            if let (Value::Object(o), false) = (&mut m, s.trajectory_margins.is_empty()) {
+                o.insert("trajectory".into(), margins_json(&s.trajectory_margins));
+            }
+            stab.insert(s.name.clone(), m);
         }
         top.insert("stability".into(), Value::Object(stab));
         Value::Object(top)

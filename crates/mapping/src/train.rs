@@ -125,8 +125,8 @@ fn dataset(
 /// checking-best system (MATLAB's `chkFis`; in `editor` mode the checking-best of the last GUI
 /// epoch, which is what the ANFIS Editor returns with checking data loaded). The training-best
 /// system overfits the steep region near the outer radius, where B J⁻¹ grows like 1/sin q2.
-/// Inputs are renamed `angle`/`radius`, the output after the element, the system
-/// `<setup>_<element>`.
+/// Inputs are renamed `angle`/`radius`, the output after the element (`jt_11`, `bjinv_21`,
+/// `kt21`, …), the system `<setup>_<element>`.
 ///
 /// # Errors
 /// [`MappingError::Arm`] for a domain point outside the arm's reach,
@@ -182,7 +182,11 @@ pub fn train_element(
         var.name = v.as_str().to_string();
     }
     if let Some(o) = fis.outputs.first_mut() {
-        o.name = element.to_string();
+        o.name = match kind {
+            SetupKind::Jt => format!("jt_{element}"),
+            SetupKind::BJinv => format!("bjinv_{element}"),
+            SetupKind::Structured => element.to_string(),
+        };
     }
     let map = ElementMap::new(setup, element, s.inputs.clone(), fis)?;
     let summary = TrainingSummary {

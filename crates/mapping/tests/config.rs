@@ -55,3 +55,12 @@ fn bad_values_name_their_key() {
     assert!(err("[jt]\nepoch = 3\n").contains("unknown field"));
     assert!(err("[other]\n").contains("unknown field"));
 }
+
+#[test]
+fn the_experiment_file_holds_the_defaults() {
+    // experiments/paper.toml is the repository's own file (embedded in the binary).
+    let text = include_str!("../../../experiments/paper.toml");
+    let table: toml::Table = toml::from_str(text).unwrap();
+    let c: MappingConfig = table["mapping"].clone().try_into().unwrap();
+    assert_eq!(c, MappingConfig::default());
+}

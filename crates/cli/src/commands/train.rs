@@ -1,12 +1,125 @@
-//! `fuzzymap train` (work in progress).
+//! `fuzzymap train`: trains the fuzzy maps of Jᵀ and B J⁻¹ (paper §5, Tables 3–5, and the
+//! structured maps), writes them as MATLAB `.fis` files with `mapping.json`, prints the tables.
 
+use std::io::IsTerminal as _;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::Context as _;
+use fuzzymap_arm::{Arm, Vec2};
+use fuzzymap_mapping::{train_all, write_atomic, Domain, MappingConfig, MappingReport};
+use indicatif::{ProgressBar, ProgressStyle};
 
 /// Arguments of `fuzzymap train`.
 #[derive(Debug, clap::Args)]
-pub(crate) struct Args {}
+pub(crate) struct Args {
+    /// Experiment file (TOML); its `[arm]` and `[mapping]` sections set the arm, the domain and
+    /// the setups, its `[trajectory]` the positions along which margins are also checked.
+    /// Default: the paper's experiment embedded in the binary.
+    #[arg(long, value_name = "FILE")]
+    experiment: Option<PathBuf>,
+    /// Output directory: DIR/<setup>/<element>.fis, DIR/mapping.json, DIR/mapping_details.json.
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Print nothing but errors.
+    #[arg(long)]
+    quiet: bool,
+}
+
+/// What `train` and `stability` need of an experiment.
+pub(crate) struct Experiment {
+    /// The arm the maps are made for (`[arm]`, Table 1).
+    pub(crate) arm: Arm<f64>,
+    /// The `[mapping]` section.
+    pub(crate) mapping: MappingConfig,
+    /// The desired trajectory sampled every 10 ms (p_d, m): the positions along which the
+    /// margins are also reported.
+    pub(crate) positions: Vec<Vec2<f64>>,
+}
+
+/// Loads the experiment file, or the paper's embedded one when `None`.
+pub(crate) fn load_experiment(path: Option<&Path>) -> anyhow::Result<Experiment> {
+    let exp = crate::experiment::load(path)?;
+    let arm = Arm::new(exp.arm)?;
+    let traj = &exp.trajectory;
+    let n = (traj.duration() / 0.01).round() as usize;
+    let positions = (0..=n).map(|k| traj.reference(k as f64 * 0.01).p).collect();
+    Ok(Experiment {
+        arm,
+        mapping: exp.mapping,
+        positions,
+    })
+}
+
+/// Progress of the training on stderr (an indicatif bar when stderr is a terminal).
+#[derive(Debug)]
+struct Bar(Option<ProgressBar>);
+
+impl fuzzymap_mapping::Progress for Bar {
+    fn on_start(&self, maps: usize) {
+        if let Some(b) = &self.0 {
+            b.set_length(maps as u64);
+        }
+    }
+    fn on_map_trained(&self, setup: &str, element: &str) {
+        if let Some(b) = &self.0 {
+            b.set_message(format!("{setup}/{element}"));
+            b.inc(1);
+        }
+    }
+}
+
+fn bar(quiet: bool) -> Bar {
+    Bar((!quiet && std::io::stderr().is_terminal()).then(|| {
+        let b = ProgressBar::new(0);
+        if let Ok(style) =
+            ProgressStyle::with_template("training maps [{bar:30}] {pos}/{len} {msg}")
+        {
+            b.set_style(style.progress_chars("=> "));
+        }
+        b
+    }))
+}
+
+/// Writes `value` as pretty JSON to `path`, atomically.
+pub(crate) fn write_json(path: &Path, value: &serde_json::Value) -> anyhow::Result<()> {
+    let text = serde_json::to_string_pretty(value)? + "\n";
+    write_atomic(path, &text)?;
+    Ok(())
+}
 
 /// Runs `fuzzymap train`.
-pub(crate) fn run(_args: Args) -> anyhow::Result<ExitCode> {
-    anyhow::bail!("`fuzzymap train` is not implemented yet")
+pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let exp = load_experiment(args.experiment.as_deref())?;
+    let progress = bar(args.quiet);
+    let start = Instant::now();
+    let trained = train_all(&exp.arm, &exp.mapping, &progress)?;
+    let seconds = start.elapsed().as_secs_f64();
+    if let Some(b) = &progress.0 {
+        b.finish_and_clear();
+    }
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create {}", args.out.display()))?;
+    trained.maps.write_dir(&args.out)?;
+    let domain = Domain::new(&exp.mapping.domain);
+    let report = MappingReport::compute(&exp.arm, &domain, &trained.maps, Some(&exp.positions))?;
+    write_json(&args.out.join("mapping.json"), &report.to_json())?;
+    write_json(
+        &args.out.join("mapping_details.json"),
+        &report.details_json(),
+    )?;
+    if !args.quiet {
+        println!("{}", report.error_tables());
+        println!("{}", report.stability_table());
+        println!(
+            "trained {} maps in {seconds:.2} s; wrote {}",
+            trained.summaries.len(),
+            args.out.display()
+        );
+    }
+    if !report.holds() {
+        eprintln!("warning: a stability precondition of section 4 fails (see the table)");
+    }
+    Ok(ExitCode::SUCCESS)
 }
