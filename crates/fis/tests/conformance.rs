@@ -145,3 +145,54 @@ fn f32_is_close_to_expected() {
         }
     }
 }
+
+/// Operation counts with the counting scalar: deterministic, platform-independent cost.
+#[test]
+fn compiled_path_does_fewer_operations() {
+    use fuzzymap_real::{Counted, OpCounts};
+    for name in ["t02", "t03"] {
+        let set = sets()
+            .into_iter()
+            .find(|s| s.name.starts_with(name))
+            .unwrap();
+        let fis = set.fis.cast::<Counted>();
+        let compiled = CompiledGrid::compile(&fis).unwrap();
+        let (mut general_ops, mut compiled_ops) = (OpCounts::default(), OpCounts::default());
+        for (x, _) in &set.rows {
+            let x: Vec<Counted> = x.iter().map(|v| Counted(*v)).collect();
+            let mut y = [Counted(0.0)];
+            OpCounts::reset();
+            fis.evaluate(&x, &mut y, NoFirePolicy::Midpoint).unwrap();
+            let g = OpCounts::read();
+            OpCounts::reset();
+            compiled
+                .evaluate(&x, &mut y, NoFirePolicy::Midpoint)
+                .unwrap();
+            let c = OpCounts::read();
+            for (acc, v) in [(&mut general_ops, g), (&mut compiled_ops, c)] {
+                acc.additions += v.additions;
+                acc.multiplications += v.multiplications;
+                acc.divisions += v.divisions;
+                acc.transcendentals += v.transcendentals;
+                acc.comparisons += v.comparisons;
+            }
+        }
+        let n = set.rows.len() as u64;
+        let per = |o: &OpCounts| {
+            (
+                o.flops() / n,
+                o.divisions / n,
+                o.comparisons / n,
+                o.transcendentals / n,
+            )
+        };
+        println!(
+            "{name}: general (flops, div, cmp, transc)/eval = {:?}, compiled = {:?}",
+            per(&general_ops),
+            per(&compiled_ops)
+        );
+        assert!(compiled_ops.flops() < general_ops.flops());
+        assert!(compiled_ops.divisions <= general_ops.divisions);
+        assert_eq!(compiled_ops.transcendentals, 0);
+    }
+}
