@@ -3,6 +3,7 @@
 //!
 //! Each iteration trains `EPOCHS` epochs from the initial system; the reported time divided
 //! by `EPOCHS` is the cost of one epoch (setup included, amortised).
+#![allow(missing_docs)] // criterion's macros generate undocumented functions
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use fuzzymap_anfis::{genfis_grid, train, AnfisOptions, Dataset, Lse, MfType, OutputType};

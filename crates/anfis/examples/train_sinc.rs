@@ -19,14 +19,20 @@ fn main() -> Result<()> {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(50);
-    let data = Dataset::parse(include_str!("../tests/data/sinc_train.csv"), "sinc_train.csv")?;
+    let data = Dataset::parse(
+        include_str!("../tests/data/sinc_train.csv"),
+        "sinc_train.csv",
+    )?;
     let init = genfis_grid(&data, &[4], MfType::Gbellmf, OutputType::Linear)?;
     let options = AnfisOptions {
         epochs,
         ..AnfisOptions::default()
     };
     let t = train(&init, &data, None, &options, &mut Print)?;
-    println!("best training RMSE {:.6} at epoch {}", t.best_trn.1, t.best_trn.0);
+    println!(
+        "best training RMSE {:.6} at epoch {}",
+        t.best_trn.1, t.best_trn.0
+    );
     println!("stopped: {:?}", t.termination);
     Ok(())
 }

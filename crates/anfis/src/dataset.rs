@@ -144,13 +144,6 @@ impl Dataset {
                 });
             }
             let (first_line, cols) = *first.get_or_insert((line_no, fields.len()));
-            if fields.len() < 2 {
-                return Err(AnfisError::TooFewColumns {
-                    source_name: source_name.into(),
-                    line: line_no,
-                    found: fields.len(),
-                });
-            }
             check_columns(fields.len(), cols, source_name, line_no, first_line)?;
             inputs.extend_from_slice(&fields[..cols - 1]);
             targets.push(fields[cols - 1]);

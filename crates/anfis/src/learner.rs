@@ -70,7 +70,7 @@ impl<'a> Tables<'a> {
                 *w = v;
                 sum += v;
             }
-            if !(sum > 0.0) {
+            if sum.is_nan() || sum <= 0.0 {
                 return Err(AnfisError::NoRuleFires {
                     epoch,
                     pair: k + 1,
@@ -313,10 +313,10 @@ impl<'a> Learner<'a> {
                 let ante = &flat.ante[r * n..(r + 1) * n];
                 // Products of the other factors: prefix in `pre`, suffix running.
                 let mut run = 1.0;
-                for i in 0..n {
-                    self.fac[i] = factor(ante[i], mu);
-                    self.pre[i] = run;
-                    run *= self.fac[i];
+                for ((f, p), &an) in self.fac.iter_mut().zip(self.pre.iter_mut()).zip(ante) {
+                    *f = factor(an, mu);
+                    *p = run;
+                    run *= *f;
                 }
                 let mut suf = 1.0;
                 for i in (0..n).rev() {

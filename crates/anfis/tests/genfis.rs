@@ -13,7 +13,10 @@ fn sinc_grid_parameters_names_and_rules() {
     assert_eq!(f.defuzz, Defuzz::WtAver);
     assert_eq!(f.inputs[1].name, "input2");
     assert_eq!(f.inputs[1].terms[2].name, "in2mf3");
-    assert_eq!(f.inputs[0].range, [-10.0, 10.0]);
+    assert_eq!(
+        f.inputs[0].range.map(f64::to_bits),
+        [-10.0, 10.0f64].map(f64::to_bits)
+    );
     let a = 20.0 / 6.0;
     let centres = [-10.0, -10.0 + 20.0 / 3.0, -10.0 + 40.0 / 3.0, 10.0];
     for (t, c) in f.inputs[0].terms.iter().zip(centres) {
@@ -27,7 +30,10 @@ fn sinc_grid_parameters_names_and_rules() {
     assert_eq!(out.name, "output");
     assert_eq!(out.terms[3].name, "out1mf4");
     assert_eq!(out.terms[0].consequent, Consequent::Linear(vec![0.0; 3]));
-    assert_eq!(out.range, d.target_range());
+    assert_eq!(
+        out.range.map(f64::to_bits),
+        d.target_range().map(f64::to_bits)
+    );
 }
 
 #[test]
@@ -39,7 +45,9 @@ fn mf_shapes_follow_the_table() {
     let MembershipFn::Gaussmf(p) = g.inputs[0].terms[1].mf else {
         panic!("gaussmf expected")
     };
-    assert!((p[0] - a / (2.0 * 2f64.ln()).sqrt()).abs() < 1e-15 && p[1] == 10.0);
+    assert!(
+        (p[0] - a / (2.0 * 2f64.ln()).sqrt()).abs() < 1e-15 && p[1].to_bits() == 10.0f64.to_bits()
+    );
     assert_eq!(g.outputs[0].terms[5].consequent, Consequent::Constant(0.0));
     let t = genfis_grid(&d, &[2], MfType::Trimf, OutputType::Linear).unwrap();
     assert_eq!(
