@@ -328,3 +328,47 @@ fn median_per_step(batches: usize, steps: usize, mut batch: impl FnMut()) -> f64
     per_step.sort_by(f64::total_cmp);
     per_step[per_step.len() / 2]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn median_per_step_runs_every_batch() {
+        let mut runs = 0;
+        let ns = median_per_step(5, 10, || runs += 1);
+        assert_eq!(runs, 5);
+        assert!(ns.is_finite() && ns >= 0.0);
+    }
+
+    #[test]
+    fn max_counts_is_per_kind() {
+        let a = OpCounts {
+            additions: 3,
+            divisions: 1,
+            ..OpCounts::default()
+        };
+        let b = OpCounts {
+            additions: 1,
+            sqrts: 2,
+            ..OpCounts::default()
+        };
+        let m = max_counts(a, b);
+        assert_eq!((m.additions, m.divisions, m.sqrts), (3, 1, 2));
+    }
+
+    #[test]
+    fn pd_and_mbt_steps_are_counted() {
+        let arm64 = arm::<f64>().unwrap();
+        let s = cast_samples::<Counted>(&samples(&arm64, 8).unwrap());
+        let armc = arm::<Counted>().unwrap();
+        let mut pd = fuzzymap_control::Pd::new(armc, fuzzymap_control::Gains::pd_table2()).unwrap();
+        let mut mbt =
+            fuzzymap_control::PdMbt::new(armc, fuzzymap_control::Gains::mbt_table2()).unwrap();
+        let (pd_counts, _) = count(&mut pd, &s).unwrap();
+        let (mbt_counts, mean) = count(&mut mbt, &s).unwrap();
+        assert!(pd_counts.flops() > 0 && mbt_counts.flops() > pd_counts.flops());
+        assert!(mbt_counts.divisions >= 1);
+        assert!(mean > 0.0 && mean <= mbt_counts.flops() as f64);
+    }
+}

@@ -223,3 +223,58 @@ impl LoadTable {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(kind: Kind, ns: f64, flops: u64) -> LoadRow {
+        LoadRow {
+            kind,
+            ns_f64: ns,
+            ns_f32: ns / 2.0,
+            counts: OpCounts {
+                additions: flops / 2,
+                multiplications: flops - flops / 2,
+                divisions: 1,
+                sqrts: 0,
+                transcendentals: 4,
+                comparisons: 1,
+            },
+            flops_mean: flops as f64,
+            map_counts: None,
+            map_ns_f64: None,
+        }
+    }
+
+    fn table() -> LoadTable {
+        LoadTable {
+            rows: vec![row(Kind::Mbt, 50.0, 60), row(Kind::FmtLowcost, 150.0, 200)],
+            method: "test".into(),
+        }
+    }
+
+    #[test]
+    fn ratios_are_to_the_careful_mbt() {
+        let t = table();
+        let fmt = t.row(Kind::FmtLowcost).unwrap();
+        assert!((t.time_ratio(fmt).unwrap() - 3.0).abs() < 1e-12);
+        let m = &COST_MODELS[2];
+        let expected = m.cycles(&fmt.counts) / m.cycles(&t.rows[0].counts);
+        assert!((t.cycle_ratio(fmt, m).unwrap() - expected).abs() < 1e-12);
+    }
+
+    #[test]
+    fn json_report_and_verdict_carry_every_row() {
+        let t = table();
+        let v = t.to_json();
+        assert_eq!(v["controllers"]["mbt"]["flops"], 60);
+        assert_eq!(v["controllers"]["fmt_lowcost"]["ratio_to_mbt"], 3.0);
+        let r = t.to_report();
+        assert_eq!(r.rows.len(), 2);
+        assert_eq!(r.rows[1].flops, Some(200));
+        let verdict = t.verdict().join("\n");
+        assert!(verdict.contains("NOT met"), "{verdict}");
+        assert!(verdict.contains("NOT cheaper"), "{verdict}");
+    }
+}
