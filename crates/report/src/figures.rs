@@ -125,7 +125,8 @@ fn fig4(exact: &[Surface]) -> Result<Figure> {
         caption: "The exact elements of Jᵀ (m) and B·J⁻¹ (kg m) over the end effector's polar \
                   coordinates (angle 0–90°, radius 0.295–0.495 m), computed from the model \
                   (Eq. 4–7). The paper's Fig. 4 plots the same functions as 3-D surfaces; \
-                  here each is a heat map with its colour bar."
+                  here each is a heat map with its colour bar. B·J⁻¹ grows steeply towards \
+                  r = 0.5 m, the stretched-arm singularity, which dominates its colour scales."
             .into(),
         svgs,
     })
