@@ -116,7 +116,9 @@ pub(crate) fn run(args: Args) -> Result<ExitCode> {
     let d = &setup.mapping.domain;
     let data = ReportData {
         title: "fuzzymap — the paper's experiment (§6), reproduced in simulation".into(),
-        experiment_settings: setup.settings.clone(),
+        experiment_settings: core::iter::once(("experiment file".to_owned(), setup.source.clone()))
+            .chain(setup.settings.iter().cloned())
+            .collect(),
         controllers: done.iter().map(runs::controller_run).collect(),
         maps: maps::map_tables(&trained.maps, &mapping),
         stability: maps::stability_rows(&mapping),

@@ -25,12 +25,13 @@ pub(super) struct Outputs<'a> {
 /// `summary.json`: `{"experiment", "controllers", "maps", "stability"}` (issue 5's schema;
 /// `maps` and `stability` as in `mapping.json`).
 pub(super) fn summary(o: &Outputs<'_>) -> Value {
-    let experiment: Map<String, Value> = o
+    let mut experiment: Map<String, Value> = o
         .setup
         .settings
         .iter()
         .map(|(k, v)| (k.clone(), Value::String(v.clone())))
         .collect();
+    experiment.insert("source".into(), Value::String(o.setup.source.clone()));
     let controllers: Map<String, Value> = o
         .runs
         .iter()
