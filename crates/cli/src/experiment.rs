@@ -356,7 +356,6 @@ fn validate(raw: RawExperiment, source: &str, base: Option<&Path>) -> Result<Exp
     let settings = build::settings(
         &arm,
         &gains,
-        &config,
         &sim,
         &*trajectory,
         &traj_text,

@@ -4,4 +4,5 @@ mod anfis;
 mod bench;
 mod eval;
 mod reproduce;
+mod simulate;
 mod train;

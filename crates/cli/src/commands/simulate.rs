@@ -1,12 +1,105 @@
-//! `fuzzymap simulate` (work in progress).
+//! `fuzzymap simulate`: one controller on the experiment's trajectory; writes `DIR/log.csv`
+//! (one row per control sample) and `DIR/summary.json` (the metrics), each atomically.
 
+use std::path::PathBuf;
 use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use fuzzymap_mapping::Progress;
+use fuzzymap_sim::CsvLog;
+use serde_json::{Map, Value};
+
+use crate::experiment::{self, AtomicFile, ControllerKind};
 
 /// Arguments of `fuzzymap simulate`.
 #[derive(Debug, clap::Args)]
-pub(crate) struct Args {}
+pub(crate) struct Args {
+    /// The controller.
+    #[arg(long, value_enum)]
+    controller: ControllerKind,
+    /// Directory of trained maps (as written by `fuzzymap train` or `reproduce`: `jt/`,
+    /// `bjinv_lowcost/`, …); without it the FMT controllers train their maps first.
+    #[arg(long)]
+    maps: Option<PathBuf>,
+    /// Experiment file (TOML); default: the paper's experiment embedded in the binary.
+    #[arg(long)]
+    experiment: Option<PathBuf>,
+    /// Output directory (created if needed).
+    #[arg(long)]
+    out: PathBuf,
+}
+
+/// Reports each trained map on stderr.
+#[derive(Debug)]
+struct StderrProgress;
+
+impl Progress for StderrProgress {
+    fn on_start(&self, maps: usize) {
+        eprintln!("training {maps} fuzzy maps…");
+    }
+    fn on_map_trained(&self, setup: &str, element: &str) {
+        eprintln!("  trained {setup}/{element}");
+    }
+}
+
+/// `summary.json`: the metrics (issue 5's keys, `excl` for the window without the jumps),
+/// the controller, the experiment's source and settings.
+fn summary(
+    kind: ControllerKind,
+    exp: &experiment::Experiment,
+    out: &fuzzymap_sim::RunOutput,
+) -> Result<Value> {
+    let mut v = serde_json::to_value(out.metrics)?;
+    let settings: Map<String, Value> = exp
+        .settings
+        .iter()
+        .map(|(k, s)| (k.clone(), Value::String(s.clone())))
+        .collect();
+    if let Some(o) = v.as_object_mut() {
+        o.insert("controller".into(), kind.name().into());
+        o.insert("t_end_s".into(), out.t_end.into());
+        o.insert("experiment_source".into(), exp.source.clone().into());
+        o.insert("experiment".into(), Value::Object(settings));
+    }
+    Ok(v)
+}
 
 /// Runs `fuzzymap simulate`.
-pub(crate) fn run(_args: Args) -> anyhow::Result<ExitCode> {
-    anyhow::bail!("`fuzzymap simulate` is not implemented yet")
+pub(crate) fn run(args: Args) -> Result<ExitCode> {
+    let exp = experiment::load(args.experiment.as_deref())?;
+    let kind = args.controller;
+    let maps = experiment::maps_for(&exp, kind, args.maps.as_deref(), &StderrProgress)?;
+    let mut controller = experiment::controller(&exp, kind, &maps)?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
+
+    let mut log_file = AtomicFile::create(&args.out.join("log.csv"))?;
+    let mut log = CsvLog::new(log_file.writer())?;
+    let out = exp
+        .sim
+        .run(&mut *controller, &*exp.trajectory, &mut log)
+        .with_context(|| format!("simulating {}", kind.name()))?;
+    log.finish()?;
+    let summary = serde_json::to_string_pretty(&summary(kind, &exp, &out)?)? + "\n";
+    log_file.commit()?;
+    experiment::write_atomic(&args.out.join("summary.json"), summary.as_bytes())?;
+
+    let (w, x) = (out.metrics.whole, out.metrics.excl);
+    println!(
+        "{}: RMS error {:.4} mm (variance {:.3e} m², max {:.4} mm); without the jumps {:.4} mm; \
+         RMS torque {:.3} / {:.3} N m",
+        kind.name(),
+        w.rms_error_m * 1e3,
+        w.variance_m2,
+        w.max_error_m * 1e3,
+        x.rms_error_m * 1e3,
+        w.rms_torque_nm[0],
+        w.rms_torque_nm[1],
+    );
+    println!(
+        "wrote {0}/log.csv ({1} samples) and {0}/summary.json",
+        args.out.display(),
+        out.samples
+    );
+    Ok(ExitCode::SUCCESS)
 }

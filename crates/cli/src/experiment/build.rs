@@ -226,13 +226,13 @@ fn plant_text(arm: &ArmParams<f64>, sim: &Simulator) -> String {
 pub(super) fn settings(
     arm: &ArmParams<f64>,
     g: &ControllerGains,
-    c: &SimConfig,
     sim: &Simulator,
     traj: &dyn Trajectory,
     traj_text: &str,
     duration: f64,
     m: &MappingConfig,
 ) -> Vec<(String, String)> {
+    let c = sim.config();
     let d = &m.domain;
     let start = match c.initial {
         InitialState::RestAtReference => {

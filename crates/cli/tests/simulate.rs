@@ -1,0 +1,151 @@
+//! `fuzzymap simulate`: outputs, ordering, training without `--maps`, clear errors and no
+//! half-written files.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+/// Eq. 19 shortened to 2 s, and quick map training.
+const SHORT: &str = r#"
+[trajectory]
+kind = "eq19"
+duration_s = 2.0
+
+[mapping.jt]
+epochs = 3
+[mapping.bjinv_lowcost]
+epochs = 3
+[mapping.structured]
+epochs = 3
+"#;
+
+fn scratch(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("simulate-{name}"));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn simulate(dir: &Path, experiment: &str, controller: &str, extra: &[&str]) -> Output {
+    let exp = dir.join("exp.toml");
+    std::fs::write(&exp, experiment).unwrap();
+    Command::new(env!("CARGO_BIN_EXE_fuzzymap"))
+        .arg("simulate")
+        .args(["--controller", controller, "--experiment"])
+        .arg(&exp)
+        .arg("--out")
+        .arg(dir.join("out"))
+        .args(extra)
+        .output()
+        .unwrap()
+}
+
+fn summary(dir: &Path) -> Value {
+    let text = std::fs::read_to_string(dir.join("out/summary.json")).unwrap();
+    serde_json::from_str(&text).unwrap()
+}
+
+fn ok(o: &Output) {
+    assert!(
+        o.status.success(),
+        "stdout: {}\nstderr: {}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+#[test]
+fn pd_writes_log_and_summary_and_mbt_tracks_better() {
+    let dir = scratch("pd");
+    ok(&simulate(&dir, SHORT, "pd", &[]));
+    let log = std::fs::read_to_string(dir.join("out/log.csv")).unwrap();
+    let lines: Vec<&str> = log.lines().collect();
+    assert_eq!(lines[0], "t,q1,q2,qd1,qd2,tau1,tau2,x,y,xd,yd,e");
+    assert_eq!(lines.len(), 1 + 2001);
+    let last: Vec<f64> = lines[2001].split(',').map(|v| v.parse().unwrap()).collect();
+    assert_eq!(last.len(), 12);
+    assert!((last[0] - 2.0).abs() < 1e-12);
+    let s = summary(&dir);
+    assert_eq!(s["controller"], "pd");
+    for key in ["rms_error_m", "variance_m2", "max_error_m"] {
+        assert!(s[key].as_f64().unwrap() > 0.0, "{key}");
+        assert!(s["excl"][key].as_f64().unwrap() > 0.0, "excl.{key}");
+    }
+    for key in ["rms_torque_nm", "peak_torque_nm"] {
+        assert_eq!(s[key].as_array().unwrap().len(), 2, "{key}");
+        assert_eq!(s["excl"][key].as_array().unwrap().len(), 2, "excl.{key}");
+    }
+    assert!(s["experiment"]["trajectory"]
+        .as_str()
+        .unwrap()
+        .contains("Eq. 19"));
+    // No temporary files are left beside the outputs.
+    let names: Vec<String> = std::fs::read_dir(dir.join("out"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names.len(), 2, "{names:?}");
+
+    let mbt_dir = scratch("mbt");
+    ok(&simulate(&mbt_dir, SHORT, "mbt", &[]));
+    let m = summary(&mbt_dir);
+    assert!(
+        m["excl"]["rms_error_m"].as_f64().unwrap() < s["excl"]["rms_error_m"].as_f64().unwrap()
+    );
+}
+
+#[test]
+fn fmt_controllers_train_their_maps_without_maps_dir() {
+    for c in ["fmt_lowcost", "fmt_structured"] {
+        let dir = scratch(c);
+        let o = simulate(&dir, SHORT, c, &[]);
+        ok(&o);
+        assert!(String::from_utf8_lossy(&o.stderr).contains("training"));
+        let s = summary(&dir);
+        assert_eq!(s["controller"], c);
+        assert!(s["rms_error_m"].as_f64().unwrap() < 0.05);
+    }
+}
+
+#[test]
+fn bad_experiment_names_the_key_and_writes_nothing() {
+    let dir = scratch("bad");
+    let o = simulate(&dir, "[arm]\nm1 = -3.0\n", "pd", &[]);
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("exp.toml") && err.contains("`arm.m1` = -3"),
+        "{err}"
+    );
+    let o = simulate(&dir, "[simulation]\nsubstepz = 3\n", "pd", &[]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.contains("simulation.substepz"),
+        "{err}"
+    );
+    assert!(!dir.join("out").exists());
+}
+
+#[test]
+fn failed_run_leaves_no_half_written_log() {
+    let dir = scratch("diverge");
+    let exp = format!("{SHORT}\n[simulation]\nerror_bound_m = 1e-4\n");
+    let o = simulate(&dir, &exp, "pd", &[]);
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("exceeds the bound") && err.contains("t = "),
+        "{err}"
+    );
+    let left: Vec<_> = std::fs::read_dir(dir.join("out")).unwrap().collect();
+    assert!(left.is_empty(), "{left:?}");
+    let o = simulate(
+        &dir,
+        SHORT,
+        "fmt_accurate",
+        &["--maps", "/nonexistent/maps"],
+    );
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("/nonexistent/maps"));
+}
