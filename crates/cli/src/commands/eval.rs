@@ -6,8 +6,8 @@
 //! reads back exactly (`NaN` for NaN). Warnings (no rule fired, input outside its Range) go to
 //! stderr, at most [`MAX_LISTED`] of each kind listed, the rest summarised.
 
-use std::fmt::Write as _;
-use std::hint::black_box;
+use core::fmt::Write as _;
+use core::hint::black_box;
 use std::io::{self, BufRead, BufWriter, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -163,7 +163,7 @@ fn eval_rows(
         if t.is_empty() || t.starts_with('#') {
             continue;
         }
-        let header = std::mem::replace(&mut first_content, false);
+        let header = core::mem::replace(&mut first_content, false);
         if let Err((col, tok)) = parse_row(t, &mut row) {
             if header {
                 continue;
