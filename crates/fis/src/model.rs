@@ -11,7 +11,8 @@ use fuzzymap_real::Real;
 /// An input membership function with MATLAB's definition and parameter order.
 #[derive(Debug, Clone, PartialEq)]
 pub enum MembershipFn<R> {
-    /// `trimf [a b c]`: max(min((x−a)/(b−a), (c−x)/(c−b)), 0); a = b or b = c are shoulders.
+    /// `trimf [a b c]`: max(min((x−a)/(b−a), (c−x)/(c−b)), 0) (Eq. 18); a = b or b = c are
+    /// shoulders.
     Trimf([R; 3]),
     /// `trapmf [a b c d]`: plateau on [b, c]; a = b or c = d are shoulders.
     Trapmf([R; 4]),
