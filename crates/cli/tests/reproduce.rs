@@ -160,11 +160,37 @@ fn a_failed_run_leaves_the_previous_outputs() {
     let out = dir.join("out");
     std::fs::create_dir_all(&out).unwrap();
     std::fs::write(out.join("keep.txt"), "previous run").unwrap();
+    // Refused while loading, before anything is written.
     let o = reproduce(&dir, "[simulation]\nsubsteps = 0\n");
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("substeps"));
+    // Fails late: the maps train, then the first run exceeds its error bound.
+    let late = format!("{SHORT}\n[simulation]\nerror_bound_m = 1e-7\n");
+    let o = reproduce(&dir, &late);
+    assert!(!o.status.success());
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stderr.contains("training"),
+        "failed after training: {stderr}"
+    );
+    let names: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names, ["keep.txt"], "the previous outputs, untouched");
     assert_eq!(
         std::fs::read_to_string(out.join("keep.txt")).unwrap(),
         "previous run"
     );
+    let leftovers = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .file_name()
+                .to_string_lossy()
+                .starts_with('.')
+        })
+        .count();
+    assert_eq!(leftovers, 0, "no temporary directory left");
 }
