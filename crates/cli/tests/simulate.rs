@@ -149,3 +149,34 @@ fn failed_run_leaves_no_half_written_log() {
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("/nonexistent/maps"));
 }
+
+#[test]
+fn maps_from_fuzzymap_train_give_the_same_run_as_training_in_place() {
+    let dir = scratch("maps");
+    let exp = dir.join("exp.toml");
+    std::fs::write(&exp, SHORT).unwrap();
+    let maps = dir.join("maps");
+    let o = Command::new(env!("CARGO_BIN_EXE_fuzzymap"))
+        .args(["train", "--quiet", "--experiment"])
+        .arg(&exp)
+        .arg("--out")
+        .arg(&maps)
+        .output()
+        .unwrap();
+    ok(&o);
+    let with_maps = scratch("maps-loaded");
+    ok(&simulate(
+        &with_maps,
+        SHORT,
+        "fmt_lowcost",
+        &["--maps", maps.to_str().unwrap()],
+    ));
+    let trained = scratch("maps-trained");
+    ok(&simulate(&trained, SHORT, "fmt_lowcost", &[]));
+    let (a, b) = (summary(&with_maps), summary(&trained));
+    let (ra, rb) = (
+        a["rms_error_m"].as_f64().unwrap(),
+        b["rms_error_m"].as_f64().unwrap(),
+    );
+    assert!((ra - rb).abs() <= 1e-9 * rb, "{ra} vs {rb}");
+}
