@@ -6,8 +6,22 @@ use super::FONT;
 use crate::data::TrajectoryFigure;
 use crate::error::{draw_err, Result};
 
-/// Size of the square figure (px).
+/// Size of the figure as displayed (px).
 const SIZE: (u32, u32) = (560, 540);
+/// Drawing scale: the figure is drawn at `S` times its displayed size (plotters rounds to whole
+/// pixels, which makes a dense path jitter) and the SVG's width and height are set back to
+/// [`SIZE`], its view box kept.
+const S: u32 = 2;
+
+/// `v` px at the drawing scale.
+const fn px(v: u32) -> u32 {
+    v * S
+}
+
+/// `v` px at the drawing scale, signed.
+const fn spx(v: i32) -> i32 {
+    v * S as i32
+}
 
 /// The annular sector θ ∈ [θ0, θ1], r ∈ [r0, r1] as a closed polygon (m).
 fn sector(f: &TrajectoryFigure) -> Vec<(f64, f64)> {
@@ -32,16 +46,16 @@ pub(crate) fn trajectory(id: &str, f: &TrajectoryFigure) -> Result<String> {
     let e = draw_err(id);
     let mut buf = String::new();
     {
-        let root = SVGBackend::with_string(&mut buf, SIZE).into_drawing_area();
+        let root = SVGBackend::with_string(&mut buf, (px(SIZE.0), px(SIZE.1))).into_drawing_area();
         root.fill(&WHITE).map_err(&e)?;
         let mut chart = ChartBuilder::on(&root)
             .caption(
                 "Desired trajectory (Eq. 19), mapping domain and arm",
-                (FONT, 15),
+                (FONT, px(15)),
             )
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(50)
+            .margin(px(10))
+            .x_label_area_size(px(36))
+            .y_label_area_size(px(50))
             .build_cartesian_2d(-0.06..reach, -0.06..reach)
             .map_err(&e)?;
         chart
@@ -51,8 +65,8 @@ pub(crate) fn trajectory(id: &str, f: &TrajectoryFigure) -> Result<String> {
             .x_label_formatter(&|v| format!("{v:.2}"))
             .y_label_formatter(&|v| format!("{v:.2}"))
             .light_line_style(RGBColor(238, 238, 238))
-            .label_style((FONT, 11))
-            .axis_desc_style((FONT, 12))
+            .label_style((FONT, px(11)))
+            .axis_desc_style((FONT, px(12)))
             .draw()
             .map_err(&e)?;
         let dom = sector(f);
@@ -64,7 +78,9 @@ pub(crate) fn trajectory(id: &str, f: &TrajectoryFigure) -> Result<String> {
             )))
             .map_err(&e)?
             .label("mapping domain")
-            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], fill.filled()));
+            .legend(move |(x, y)| {
+                Rectangle::new([(x, y - spx(5)), (x + spx(18), y + spx(5))], fill.filled())
+            });
         let mut outline = dom;
         if let Some(&p) = outline.first() {
             outline.push(p);
@@ -72,49 +88,57 @@ pub(crate) fn trajectory(id: &str, f: &TrajectoryFigure) -> Result<String> {
         chart
             .draw_series(core::iter::once(PathElement::new(
                 outline,
-                RGBColor(90, 130, 190),
+                RGBColor(90, 130, 190).stroke_width(px(1)),
             )))
             .map_err(&e)?;
         let blue = RGBColor(31, 119, 180);
         chart
             .draw_series(LineSeries::new(
                 f.desired.iter().copied(),
-                blue.stroke_width(1),
+                blue.stroke_width(px(1)),
             ))
             .map_err(&e)?
             .label("desired p_d(t)")
             .legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 18, y)], blue.stroke_width(2))
+                PathElement::new(vec![(x, y), (x + spx(18), y)], blue.stroke_width(px(2)))
             });
         let arm = RGBColor(60, 60, 60);
         for pose in &f.poses {
             let pts = vec![(0.0, 0.0), pose.elbow, pose.tip];
             chart
-                .draw_series(core::iter::once(PathElement::new(pts, arm.stroke_width(3))))
+                .draw_series(core::iter::once(PathElement::new(
+                    pts,
+                    arm.stroke_width(px(3)),
+                )))
                 .map_err(&e)?;
             chart
                 .draw_series(
                     [(0.0, 0.0), pose.elbow, pose.tip]
                         .into_iter()
-                        .map(|p| Circle::new(p, 3, arm.filled())),
+                        .map(|p| Circle::new(p, px(3), arm.filled())),
                 )
                 .map_err(&e)?;
             let label = format!("t = {:.1} s", pose.t);
             chart
                 .draw_series(core::iter::once(
-                    EmptyElement::at(pose.tip) + Text::new(label, (6, -4), (FONT, 11)),
+                    EmptyElement::at(pose.tip)
+                        + Text::new(label, (spx(6), spx(-4)), (FONT, px(11))),
                 ))
                 .map_err(&e)?;
         }
         chart
             .configure_series_labels()
+            .legend_area_size(px(26))
+            .margin(px(10))
             .position(SeriesLabelPosition::UpperRight)
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(160, 160, 160))
-            .label_font((FONT, 11))
+            .label_font((FONT, px(11)))
             .draw()
             .map_err(&e)?;
         root.present().map_err(&e)?;
     }
-    Ok(buf)
+    let drawn = format!("width=\"{}\" height=\"{}\"", px(SIZE.0), px(SIZE.1));
+    let shown = format!("width=\"{}\" height=\"{}\"", SIZE.0, SIZE.1);
+    Ok(buf.replacen(&drawn, &shown, 1))
 }
