@@ -32,6 +32,19 @@ pub fn escape(s: &str) -> String {
     out
 }
 
+/// Escapes `s` and turns `code` spans (pairs of backticks) into `<code>` elements.
+fn escape_code(s: &str) -> String {
+    let mut out = String::new();
+    for (i, part) in escape(s).split('`').enumerate() {
+        if i % 2 == 1 {
+            let _ = write!(out, "<code>{part}</code>");
+        } else {
+            out.push_str(part);
+        }
+    }
+    out
+}
+
 /// An SVG document prepared for inlining in HTML5: without the XML namespace attribute (HTML
 /// parsers supply it), so the page holds no URL at all.
 fn inline_svg(svg: &str) -> String {
@@ -100,7 +113,8 @@ pub(crate) fn render(p: &Parts<'_>) -> String {
          <a href=\"#results\">Results</a><a href=\"#comparison\">Comparison</a>\
          <a href=\"#figures\">Figures</a><a href=\"#maps\">Maps</a>\
          <a href=\"#stability\">Stability</a><a href=\"#load\">Load</a>\
-         <a href=\"#settings\">Settings</a></nav>\n"
+         <a href=\"#settings\">Settings</a></nav>\n<p>{}</p>\n",
+        escape_code(crate::REGENERATE)
     );
     out.push_str("<h2 id=\"results\">Tracking performance (§6.1)</h2>\n");
     for t in p.tracking {
@@ -108,7 +122,7 @@ pub(crate) fn render(p: &Parts<'_>) -> String {
     }
     out.push_str("<h2 id=\"comparison\">How this compares with the paper</h2>\n<ul>");
     for f in p.findings {
-        let _ = write!(out, "<li>{}</li>", escape(f));
+        let _ = write!(out, "<li>{}</li>", escape_code(f));
     }
     out.push_str("</ul>\n<h2 id=\"figures\">Figures</h2>\n");
     for f in p.figures {
@@ -141,6 +155,11 @@ mod tests {
     #[test]
     fn escapes_markup() {
         assert_eq!(escape("a<b & \"c\"'"), "a&lt;b &amp; &quot;c&quot;&#39;");
+    }
+
+    #[test]
+    fn backticks_become_code() {
+        assert_eq!(escape_code("run `a<b` now"), "run <code>a&lt;b</code> now");
     }
 
     #[test]

@@ -20,6 +20,11 @@ pub use html::escape;
 pub use paper::{paper_map_error, paper_map_errors, paper_tracking, PaperTracking, PAPER_TRACKING};
 pub use tables::Table;
 
+/// How the report is made and remade (stated at its top and under the results table).
+pub const REGENERATE: &str = "Produced by `fuzzymap reproduce`; regenerate with \
+    `cargo run --release -- reproduce` (add `--experiment FILE` for a variant, `--out DIR` for \
+    another directory than `out/`).";
+
 /// The rendered report.
 #[derive(Debug, Clone)]
 pub struct Report {
@@ -77,6 +82,8 @@ pub fn render(data: &ReportData) -> Result<Report> {
     let markdown = markdown::render(&parts);
     let mut results_markdown = String::new();
     markdown::table(&mut results_markdown, &tables::results(&data.controllers));
+    results_markdown.push_str(REGENERATE);
+    results_markdown.push('\n');
     Ok(Report {
         html,
         markdown,

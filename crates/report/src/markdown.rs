@@ -44,7 +44,7 @@ pub(crate) fn table(out: &mut String, t: &Table) {
 /// Renders the whole Markdown report (tables and findings; the figures are in the HTML).
 pub(crate) fn render(p: &Parts<'_>) -> String {
     let mut out = String::new();
-    let _ = writeln!(out, "# {}\n", p.data.title);
+    let _ = writeln!(out, "# {}\n\n{}\n", p.data.title, crate::REGENERATE);
     out.push_str("## Tracking performance (§6.1)\n\n");
     for t in p.tracking {
         table(&mut out, t);
