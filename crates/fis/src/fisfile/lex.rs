@@ -6,12 +6,15 @@ use std::vec::Vec;
 
 use crate::error::FisError;
 
-/// A piece of a line with its 1-based column.
+/// A piece of a line: its text, its line number and where it starts in the line.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Span<'a> {
     pub(super) text: &'a str,
     pub(super) line: usize,
-    pub(super) column: usize,
+    /// The whole line.
+    pub(super) full: &'a str,
+    /// Byte offset of `text` in `full`.
+    pub(super) offset: usize,
 }
 
 /// An excerpt of found text for messages (at most 40 characters, quoted).
@@ -24,10 +27,29 @@ pub(super) fn excerpt(s: &str) -> String {
 }
 
 impl<'a> Span<'a> {
+    /// A whole line.
+    pub(super) fn line(text: &'a str, line: usize) -> Self {
+        Span {
+            text,
+            line,
+            full: text,
+            offset: 0,
+        }
+    }
+
+    /// The 1-based column (in characters) where the span starts; computed only when needed,
+    /// so that long lines stay linear to read.
+    pub(super) fn column(&self) -> usize {
+        self.full
+            .get(..self.offset)
+            .map_or(0, |p| p.chars().count())
+            + 1
+    }
+
     pub(super) fn error(&self, expected: impl Into<String>) -> FisError {
         FisError::Syntax {
             line: self.line,
-            column: self.column,
+            column: self.column(),
             found: if self.text.is_empty() {
                 "nothing".to_string()
             } else {
@@ -42,7 +64,8 @@ impl<'a> Span<'a> {
         Span {
             text: &self.text[start..end],
             line: self.line,
-            column: self.column + self.text[..start].chars().count(),
+            full: self.full,
+            offset: self.offset + start,
         }
     }
 
@@ -163,7 +186,8 @@ fn code(s: &Span<'_>) -> Result<i32, FisError> {
             line: s.line,
             what: format!(
                 "column {}: fractional rule code {} (a hedge such as 'very') is not supported: expected an integer MF index",
-                s.column, s.text
+                s.column(),
+                s.text
             ),
         });
     }
@@ -219,7 +243,7 @@ pub(super) fn rule_line(s: Span<'_>) -> Result<RuleLine, FisError> {
         codes_in,
         codes_out,
         weight,
-        weight_span: (w.line, w.column),
+        weight_span: (w.line, w.column()),
         connection,
     })
 }

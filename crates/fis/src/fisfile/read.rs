@@ -78,12 +78,7 @@ fn sections(text: &str) -> Result<Sections<'_>, FisError> {
                 expected: "a text .fis file".to_string(),
             });
         }
-        let s = Span {
-            text: raw,
-            line: n,
-            column: 1,
-        }
-        .trim();
+        let s = Span::line(raw, n).trim();
         if s.text.is_empty() || is_comment(s.text) {
             continue;
         }
@@ -285,12 +280,8 @@ struct Lines {
 /// One `MFk='name':'type',[params]` value.
 fn mf_value(v: Span<'_>) -> Result<(String, String, Vec<f64>, Span<'_>), FisError> {
     let expected = "'name':'type',[parameters]";
-    let (head, params) = v.rsplit_once('[').ok_or_else(|| v.error(expected))?;
-    let params = Span {
-        text: &v.text[head.text.len()..],
-        line: v.line,
-        column: params.column - 1,
-    };
+    let (head, _) = v.rsplit_once('[').ok_or_else(|| v.error(expected))?;
+    let params = v.sub(head.text.len(), v.text.len());
     let values = params.trim().list()?;
     let head = head.trim();
     let head = head
