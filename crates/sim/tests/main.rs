@@ -1,5 +1,6 @@
 //! Integration tests of fuzzymap-sim (one binary).
 
 mod closed_loop;
+mod mujoco;
 mod non_idealities;
 mod trajectories;
