@@ -73,6 +73,9 @@ enum Active<R> {
     },
     /// Every MF is active.
     Dense(Vec<DenseMf<R>>),
+    /// Every MF is active and a gbellmf with b = 2 (`a` and `c` per MF): a straight loop
+    /// the compiler vectorises.
+    Bell2 { a: Vec<R>, c: Vec<R> },
 }
 
 /// An MF of a dense input.
@@ -121,6 +124,21 @@ fn not_compilable(reason: &'static str) -> FisError {
 }
 
 impl<R: Real> GridInput<R> {
+    fn dense(mfs: &[MembershipFn<R>]) -> Active<R> {
+        let dense: Vec<DenseMf<R>> = mfs.iter().map(DenseMf::new).collect();
+        let bell: Option<(Vec<R>, Vec<R>)> = dense
+            .iter()
+            .map(|d| match d {
+                DenseMf::Bell2 { a, c } => Some((*a, *c)),
+                DenseMf::Any(_) => None,
+            })
+            .collect();
+        match bell {
+            Some((a, c)) => Active::Bell2 { a, c },
+            None => Active::Dense(dense),
+        }
+    }
+
     fn new(mfs: &[MembershipFn<R>], stride: usize) -> Result<Self> {
         let tri: Option<Vec<[R; 3]>> = mfs
             .iter()
@@ -132,7 +150,7 @@ impl<R: Real> GridInput<R> {
         let Some(tri) = tri else {
             return Ok(Self {
                 max_active: mfs.len(),
-                active: Active::Dense(mfs.iter().map(DenseMf::new).collect()),
+                active: Self::dense(mfs),
                 stride,
             });
         };
@@ -218,6 +236,18 @@ impl<R: Real> GridInput<R> {
                     *o = pc.off;
                     n += 1;
                 }
+            }
+            Active::Bell2 { a, c } => {
+                let k = a.len().min(c.len()).min(mu.len()).min(off.len());
+                for ((slot, &a), &c) in mu[..k].iter_mut().zip(&a[..k]).zip(&c[..k]) {
+                    let u = (x - c) / a;
+                    let t = u * u;
+                    *slot = R::ONE / (R::ONE + t * t);
+                }
+                for (m, o) in off[..k].iter_mut().enumerate() {
+                    *o = m * self.stride;
+                }
+                n = k;
             }
             Active::Dense(mfs) => {
                 for ((m, (slot, o)), mf) in mu.iter_mut().zip(off.iter_mut()).enumerate().zip(mfs) {
