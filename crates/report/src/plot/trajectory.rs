@@ -43,6 +43,13 @@ fn sector(f: &TrajectoryFigure) -> Vec<(f64, f64)> {
 /// [`crate::ReportError::Draw`] if plotters fails.
 pub(crate) fn trajectory(id: &str, f: &TrajectoryFigure) -> Result<String> {
     let reach = f.domain_radius_m.1.max(0.1) * 1.08;
+    // Down and left far enough for every drawn elbow (it dips below y = 0 at the start).
+    let low = f
+        .poses
+        .iter()
+        .flat_map(|p| [p.elbow.0, p.elbow.1])
+        .filter(|v| v.is_finite())
+        .fold(-0.06_f64, |m, v| m.min(v - 0.03));
     let e = draw_err(id);
     let mut buf = String::new();
     {
@@ -56,7 +63,7 @@ pub(crate) fn trajectory(id: &str, f: &TrajectoryFigure) -> Result<String> {
             .margin(px(10))
             .x_label_area_size(px(36))
             .y_label_area_size(px(50))
-            .build_cartesian_2d(-0.06..reach, -0.06..reach)
+            .build_cartesian_2d(low..reach, low..reach)
             .map_err(&e)?;
         chart
             .configure_mesh()
