@@ -47,6 +47,9 @@ struct Piece<R> {
     edge: Edge,
     /// a (rising) or c (falling).
     p: R,
+    /// +1 (rising) or −1 (falling): μ = ((x − p) · s) / d, where (x − c) · (−1) is exactly
+    /// c − x (IEEE subtraction rounds symmetrically), so no branch on the edge is needed.
+    s: R,
     /// b − a (rising) or c − b (falling), exactly as `trimf` computes it.
     d: R,
     /// The trimf parameters, for [`Edge::Full`].
@@ -165,6 +168,7 @@ impl<R: Real> GridInput<R> {
             let empty = Piece {
                 edge: Edge::Full,
                 p: R::ZERO,
+                s: R::ONE,
                 d: R::ONE,
                 abc: [R::ZERO; 3],
                 off: 0,
@@ -192,6 +196,10 @@ impl<R: Real> GridInput<R> {
                             (Edge::Falling, c, c - b)
                         };
                         *slot = Piece {
+                            s: match edge {
+                                Edge::Falling => -R::ONE,
+                                _ => R::ONE,
+                            },
                             edge,
                             p,
                             d,
@@ -219,19 +227,22 @@ impl<R: Real> GridInput<R> {
         let mut n = 0;
         match &self.active {
             Active::Segments { breaks, segments } => {
-                let j = breaks.partition_point(|b| *b <= x);
+                // Few vertices: a branch-free count beats a binary search's mispredictions.
+                let j = if breaks.len() <= 16 {
+                    breaks.iter().map(|b| usize::from(*b <= x)).sum()
+                } else {
+                    breaks.partition_point(|b| *b <= x)
+                };
                 let Some(seg) = segments.get(j) else {
                     return 0;
                 };
                 let pieces = &seg.piece[..seg.len as usize];
                 for ((pc, slot), o) in pieces.iter().zip(mu.iter_mut()).zip(off.iter_mut()) {
-                    *slot = match pc.edge {
-                        Edge::Rising => (x - pc.p) / pc.d,
-                        Edge::Falling => (pc.p - x) / pc.d,
-                        Edge::Full => {
-                            let [a, b, c] = pc.abc;
-                            trimf(x, a, b, c)
-                        }
+                    *slot = if let Edge::Full = pc.edge {
+                        let [a, b, c] = pc.abc;
+                        trimf(x, a, b, c)
+                    } else {
+                        ((x - pc.p) * pc.s) / pc.d
                     };
                     *o = pc.off;
                     n += 1;
