@@ -36,9 +36,9 @@ fn unknown_keys_are_named() {
         "{e}"
     );
     let e = err("[simulaton]\nsubsteps = 4\n");
-    assert!(e.contains("simulaton"), "{e}");
+    assert!(e.contains("`simulaton`"), "{e}");
     let e = err("[controllers]\npd = { kp = 1.0, kq = 2.0 }\n");
-    assert!(e.contains("kq"), "{e}");
+    assert!(e.contains("`controllers.pd.kq`"), "{e}");
     let e = err("[trajectory]\nkind = \"eq19\"\nradius_m = 0.1\n");
     assert!(e.contains("radius_m"), "{e}");
     let e = err("[mapping.jt]\nmfz = [3]\n");

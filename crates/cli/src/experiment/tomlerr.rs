@@ -18,22 +18,26 @@ pub(super) fn key_path(text: &str, offset: usize) -> String {
     let line = line.split('#').next().unwrap_or("");
     let mut keys: Vec<String> = Vec::new();
     if !line.trim_start().starts_with('[') {
-        // Every `name =` before the offset that is still open (not closed by `,` or `}`).
-        for part in line.split('{') {
+        // Every `name =` before the offset that is still open (not closed by `,` or `}`);
+        // when the offset sits on a key itself (an unknown field), that key ends the path.
+        let parts: Vec<&str> = line.split('{').collect();
+        for (n, part) in parts.iter().enumerate() {
             let seg = part.rsplit(',').next().unwrap_or(part);
-            if let Some(eq) = seg.find('=') {
-                let k = seg[..eq].trim().trim_matches('"');
-                if !k.is_empty() {
-                    keys.push(k.to_string());
+            match seg.find('=') {
+                Some(eq) => {
+                    let k = seg[..eq].trim().trim_matches('"');
+                    if !k.is_empty() {
+                        keys.push(k.to_string());
+                    }
                 }
-            }
-        }
-        // A span on the key itself (unknown field): the key is after the last separator.
-        if keys.is_empty() {
-            let tail = text[offset..].lines().next().unwrap_or("");
-            let k = tail.split(['=', ',', '}']).next().unwrap_or("").trim();
-            if !k.is_empty() {
-                keys.push(k.trim_matches('"').to_string());
+                None if n + 1 == parts.len() => {
+                    let tail = text[offset..].lines().next().unwrap_or("");
+                    let k = tail.split(['=', ',', '}']).next().unwrap_or("").trim();
+                    if !k.is_empty() {
+                        keys.push(k.trim_matches('"').to_string());
+                    }
+                }
+                None => {}
             }
         }
     }
