@@ -24,6 +24,48 @@ fn counts_json(c: &OpCounts) -> Map<String, Value> {
     m
 }
 
+/// True when `a` has at least as many operations of every kind as `b`.
+fn dominates(a: &OpCounts, b: &OpCounts) -> bool {
+    a.additions >= b.additions
+        && a.multiplications >= b.multiplications
+        && a.divisions >= b.divisions
+        && a.sqrts >= b.sqrts
+        && a.transcendentals >= b.transcendentals
+        && a.comparisons >= b.comparisons
+}
+
+/// How `fmt` compares with PD+MBT as the paper writes it on cost model `m`, and the cost of a
+/// transcendental call at which the two would break even (the other costs as in `m`).
+fn break_even(fmt: &LoadRow, paper: &LoadRow, m: &CostModel) -> String {
+    let no_trans = CostModel {
+        transcendental: 0.0,
+        ..*m
+    };
+    let rest = no_trans.cycles(&fmt.counts) - no_trans.cycles(&paper.counts);
+    let saved = paper.counts.transcendentals as f64 - fmt.counts.transcendentals as f64;
+    let verdict = if m.cycles(&fmt.counts) < m.cycles(&paper.counts) {
+        "cheaper"
+    } else {
+        "NOT cheaper"
+    };
+    let even = if saved > 0.0 && rest > 0.0 {
+        format!(
+            "they break even at {:.0} cycles per transcendental call",
+            rest / saved
+        )
+    } else if saved > 0.0 {
+        "it is cheaper at any transcendental cost".to_string()
+    } else {
+        "it saves no transcendental call".to_string()
+    };
+    format!(
+        "vs PD+MBT as the paper writes it, on the {} estimate: {:.1} vs {:.1} µs ({verdict}); {even}.",
+        m.key,
+        m.micros(&fmt.counts),
+        m.micros(&paper.counts),
+    )
+}
+
 impl LoadTable {
     /// ns_f64 of `row` over the careful PD+MBT's.
     pub(crate) fn time_ratio(&self, row: &LoadRow) -> Option<f64> {
@@ -158,10 +200,21 @@ impl LoadTable {
             .max_by(|a, b| a.ns_f64.max(a.ns_f32).total_cmp(&b.ns_f64.max(b.ns_f32)));
         if let Some(w) = slowest {
             let worst = w.ns_f64.max(w.ns_f32);
+            let over: Vec<&str> = self
+                .rows
+                .iter()
+                .filter(|r| r.ns_f64.max(r.ns_f32) > GOAL_NS)
+                .map(|r| r.kind.key())
+                .collect();
             out.push(format!(
-                "Goal every step ≤ {GOAL_NS} ns: {} (slowest: {} at {worst:.1} ns).",
+                "Goal every step ≤ {GOAL_NS} ns: {} (slowest: {} at {worst:.1} ns; over the goal: {}).",
                 if worst <= GOAL_NS { "met" } else { "NOT met" },
-                w.kind.label()
+                w.kind.label(),
+                if over.is_empty() {
+                    "none".to_string()
+                } else {
+                    over.join(", ")
+                }
             ));
         }
         let Some(b) = self.baseline() else {
@@ -189,8 +242,48 @@ impl LoadTable {
                 b.counts.transcendentals,
                 self.cycle_ratio(r, m0).unwrap_or(f64::NAN),
             ));
+            if dominates(&r.counts, &b.counts) {
+                out.push(format!(
+                    "  {} performs at least as many operations of every kind as the careful \
+                     PD+MBT, so no cost model with positive per-operation costs makes it cheaper.",
+                    r.kind.label()
+                ));
+            }
+            if let Some(p) = self.row(Kind::MbtPaper) {
+                out.push(format!("  {}", break_even(r, p, m0)));
+            }
         }
         out
+    }
+
+    /// The embedded-core estimates of every row and the assumptions behind them, one sentence
+    /// per cost model (for the report's notes beside [`LoadTable::to_report`]).
+    // The API for `fuzzymap reproduce`'s "computational load" section.
+    #[allow(dead_code)]
+    pub(crate) fn estimates(&self) -> Vec<String> {
+        COST_MODELS
+            .iter()
+            .map(|m| {
+                let per: Vec<String> = self
+                    .rows
+                    .iter()
+                    .map(|r| format!("{} {:.1} µs", r.kind.key(), m.micros(&r.counts)))
+                    .collect();
+                format!(
+                    "{}: {} (assumed cycles per operation: add {}, mul {}, div {}, sqrt {}, \
+                     transcendental {}, compare {}; {}; floating-point work only).",
+                    m.name,
+                    per.join(", "),
+                    m.add,
+                    m.mul,
+                    m.div,
+                    m.sqrt,
+                    m.transcendental,
+                    m.compare,
+                    m.basis
+                )
+            })
+            .collect()
     }
 
     /// The table in the report's hook type ([`fuzzymap_report::LoadTable`]).
@@ -276,5 +369,9 @@ mod tests {
         let verdict = t.verdict().join("\n");
         assert!(verdict.contains("NOT met"), "{verdict}");
         assert!(verdict.contains("NOT cheaper"), "{verdict}");
+        assert!(verdict.contains("every kind"), "{verdict}");
+        let est = t.estimates();
+        assert_eq!(est.len(), COST_MODELS.len());
+        assert!(est[0].contains("assumed"), "{}", est[0]);
     }
 }
