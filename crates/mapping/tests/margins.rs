@@ -90,3 +90,24 @@ fn a_sign_flipped_map_violates_the_precondition() {
     );
     assert!(report.stability_table().contains("VIOLATED"));
 }
+
+proptest::proptest! {
+    /// I + Ψ recovers the perturbation: mapped = exact (I + E) ⇒ i_plus_psi = I + E.
+    #[test]
+    fn i_plus_psi_recovers_the_perturbation(
+        a in proptest::array::uniform4(-2.0f64..2.0),
+        e in proptest::array::uniform4(-0.5f64..0.5),
+    ) {
+        use fuzzymap_arm::Mat2;
+        let exact = Mat2::new(a[0], a[1], a[2], a[3]);
+        proptest::prop_assume!(exact.det().abs() > 0.1);
+        let ipe = Mat2::new(1.0 + e[0], e[1], e[2], 1.0 + e[3]);
+        let got = fuzzymap_mapping::i_plus_psi(&exact, &(exact * ipe), (0.0, 0.4), Matrix::Jt)
+            .unwrap();
+        for r in 0..2 {
+            for c in 0..2 {
+                proptest::prop_assert!((got.at(r, c) - ipe.at(r, c)).abs() < 1e-9);
+            }
+        }
+    }
+}
