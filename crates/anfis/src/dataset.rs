@@ -94,9 +94,10 @@ impl Dataset {
         Self::new(cols - 1, inputs, targets)
     }
 
-    /// Parses text rows: fields separated by commas and/or whitespace, `#` starts a comment,
-    /// blank lines are skipped, and the first non-comment line may be a header (it is
-    /// skipped when any of its fields is not a number). `source_name` names the data in
+    /// Parses text rows: fields separated by commas, semicolons and/or whitespace, `#` starts
+    /// a comment, blank lines are skipped, and the first non-comment line may be a header (it
+    /// is skipped when none of its fields is a number; a line mixing numbers and words is an
+    /// error naming the word). `source_name` names the data in
     /// errors (usually the file name).
     ///
     /// # Errors
@@ -121,21 +122,19 @@ impl Dataset {
                 .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
                 .filter(|t| !t.is_empty());
             fields.clear();
-            let mut bad = None;
+            let (mut bad, mut words) = (None, 0);
             for tok in tokens {
+                words += 1;
                 match tok.parse::<f64>() {
                     Ok(v) => fields.push(v),
-                    Err(_) => {
-                        bad = Some(tok);
-                        break;
-                    }
+                    Err(_) => bad = bad.or(Some(tok)),
                 }
             }
             let header_allowed = !seen_content;
             seen_content = true;
             if let Some(tok) = bad {
-                if header_allowed {
-                    continue; // a header line
+                if header_allowed && fields.is_empty() && words > 0 {
+                    continue; // a header line: no field is a number
                 }
                 return Err(AnfisError::Parse {
                     source_name: source_name.into(),
@@ -245,6 +244,12 @@ mod tests {
         let d = Dataset::parse("a b c\n# c\n1, 2, 3 # x\n\n4\t5  6\n", "f").unwrap();
         assert_eq!(d.len(), 2);
         assert_eq!(d.targets(), &[3.0, 6.0]);
+    }
+
+    #[test]
+    fn a_typo_on_the_first_line_is_not_a_header() {
+        let e = Dataset::parse("1,2,x\n1,2,3\n", "f").unwrap_err();
+        assert!(matches!(e, AnfisError::Parse { line: 1, .. }), "{e}");
     }
 
     #[test]
