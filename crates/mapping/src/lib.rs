@@ -1,6 +1,7 @@
 #![doc = include_str!("../README.md")]
 
 mod config;
+mod cost;
 mod domain;
 mod element;
 mod error;
@@ -15,6 +16,7 @@ pub use config::{
     Algorithm, DomainConfig, ElbowChoice, ElementOverride, ElementSettings, InputVar,
     MappingConfig, MfShape, OutputShape, SetupConfig, DEFAULT_EPOCHS,
 };
+pub use cost::{map_cost, MapCost};
 pub use domain::{linspace, midpoints, Domain, Polar};
 pub use element::{
     element_index, factor_element, matrix_element, ExactPoint, Matrix, SetupKind, MATRIX_ELEMENTS,
@@ -24,6 +26,6 @@ pub use error::{MappingError, Result};
 pub use mapset::{write_atomic, ElementMap, MapSet, MapValue, TrainedSetup};
 pub use metrics::{element_errors, matrix_errors, ErrorStats, ExactGrid};
 pub use paper::{paper_error, paper_table};
-pub use report::{map_cost, MapCost, MappingReport, SetupReport};
+pub use report::{MappingReport, SetupReport};
 pub use stability::{i_plus_psi, margin_along, margin_at, margin_over, setup_margins, Margin};
 pub use train::{train_all, train_element, train_setups, Progress, TrainedMaps, TrainingSummary};
