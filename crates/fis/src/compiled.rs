@@ -213,6 +213,22 @@ impl<R: Real> GridInput<R> {
             max_active = max_active.max(seg.len as usize);
             segments.push(seg);
         }
+        // Pad every segment to the same number of pieces with exact zeros (s = 0): the loops
+        // then have a fixed trip count (no mispredicted exits), and a zero degree adds
+        // exactly nothing to Σ w and Σ w z (finite inputs; others take the general path).
+        for seg in &mut segments {
+            for pc in &mut seg.piece[seg.len as usize..max_active] {
+                *pc = Piece {
+                    edge: Edge::Rising,
+                    p: R::ZERO,
+                    s: R::ZERO,
+                    d: R::ONE,
+                    abc: [R::ZERO; 3],
+                    off: 0,
+                };
+            }
+            seg.len = max_active as u8;
+        }
         Ok(Self {
             active: Active::Segments { breaks, segments },
             stride,
@@ -393,7 +409,8 @@ impl<R: Real> CompiledGrid<R> {
     }
 
     /// Evaluates like [`Fis::evaluate`] (same arguments, units and result), visiting only the
-    /// rules whose MFs are active. A NaN input gives NaN (reported as fired).
+    /// rules whose MFs are active. A non-finite input (NaN, ±∞) is handed to the general
+    /// path.
     ///
     /// # Errors
     /// Wrong slice lengths; [`FisError::NoRuleFired`] with [`NoFirePolicy::Error`].
@@ -421,9 +438,11 @@ impl<R: Real> CompiledGrid<R> {
         let mut off = [0usize; MAX_TOTAL_ACTIVE];
         let mut start = [0usize; MAX_GRID_INPUTS + 1];
         for (i, (gi, &x)) in self.inputs.iter().zip(inputs).enumerate() {
-            if x.partial_cmp(&x).is_none() {
-                *out = R::from_f64(f64::NAN);
-                return Ok(Firing { fired: true });
+            if !x.is_finite() {
+                // NaN or ±∞: exactly the general path's semantics.
+                return self
+                    .fis
+                    .evaluate(inputs, core::slice::from_mut(out), policy);
             }
             let s = start[i];
             let k = gi.degrees(x, &mut mu[s..], &mut off[s..]);

@@ -196,3 +196,28 @@ fn compiled_path_does_fewer_operations() {
         assert_eq!(compiled_ops.transcendentals, 0);
     }
 }
+
+/// Non-finite inputs take exactly the general path's semantics on the compiled path.
+#[test]
+fn non_finite_inputs_match_the_general_path() {
+    for set in sets() {
+        let Ok(c) = CompiledGrid::compile(&set.fis) else {
+            continue;
+        };
+        let n = set.fis.inputs.len();
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for i in 0..n {
+                let mut x = set.rows[0].0.clone();
+                x[i] = bad;
+                let (mut a, mut b) = ([0.0], [0.0]);
+                let fa = set
+                    .fis
+                    .evaluate(&x, &mut a, NoFirePolicy::Midpoint)
+                    .unwrap();
+                let fb = c.evaluate(&x, &mut b, NoFirePolicy::Midpoint).unwrap();
+                assert_eq!(fa, fb, "{} at {x:?}", set.name);
+                assert!(a[0].to_bits() == b[0].to_bits(), "{} at {x:?}", set.name);
+            }
+        }
+    }
+}
