@@ -242,6 +242,30 @@ impl LoadTable {
                 b.counts.transcendentals,
                 self.cycle_ratio(r, m0).unwrap_or(f64::NAN),
             ));
+            if let (Some(mc), Some(mns)) = (&r.map_counts, r.map_ns_f64) {
+                out.push(format!(
+                    "  Where it goes: the fuzzy maps alone take {} of its {} flops, {} of {} \
+                     divisions, {} of {} comparisons, {} transcendentals, and {mns:.1} of {:.1} ns \
+                     (f64); outside the maps: {} flops, {} transcendentals (FK's two sin_cos as \
+                     in PD+MBT{}), {} sqrt (radius).",
+                    mc.flops(),
+                    r.counts.flops(),
+                    mc.divisions,
+                    r.counts.divisions,
+                    mc.comparisons,
+                    r.counts.comparisons,
+                    mc.transcendentals,
+                    r.ns_f64,
+                    r.counts.flops().saturating_sub(mc.flops()),
+                    r.counts.transcendentals.saturating_sub(mc.transcendentals),
+                    if r.kind == Kind::FmtStructured {
+                        ", no atan2"
+                    } else {
+                        ", plus the atan2 of the polar angle"
+                    },
+                    r.counts.sqrts.saturating_sub(mc.sqrts),
+                ));
+            }
             if dominates(&r.counts, &b.counts) {
                 out.push(format!(
                     "  {} performs at least as many operations of every kind as the careful \
