@@ -4,7 +4,7 @@
 use crate::dataset::Dataset;
 use crate::error::{AnfisError, Result};
 use crate::flat::{Ante, Flat};
-use crate::lse::{dot, Lse, RidgeSolver};
+use crate::lse::{dot, gram_kron, KronScratch, Lse, RidgeSolver};
 use crate::mf::{self, Shape};
 
 /// Per-data-set tables, allocated once.
@@ -135,6 +135,7 @@ pub(crate) struct Learner<'a> {
     /// m × N regression matrix (row-major).
     a: Vec<f64>,
     ridge: RidgeSolver,
+    kron: KronScratch,
     /// Gradient over premise parameters (then consequents in backprop mode).
     grad: Vec<f64>,
     cmu: Vec<f64>,
@@ -160,6 +161,7 @@ impl<'a> Learner<'a> {
             lse: lse.unwrap_or_default(),
             a: vec![0.0; trn.len() * n_cons],
             ridge: RidgeSolver::new(n_cons),
+            kron: KronScratch::new(flat.n, flat.n_rules()),
             grad: vec![0.0; n_grad],
             cmu: vec![0.0; flat.shapes.len()],
             fac: vec![0.0; flat.n],
@@ -188,6 +190,13 @@ impl<'a> Learner<'a> {
         if self.hybrid {
             let y = self.trn.data.targets();
             match self.lse {
+                Lse::Ridge if flat.linear => {
+                    let (wbar, x) = (&self.trn.wbar, self.trn.data.inputs());
+                    let (n, r, kron) = (flat.n, flat.n_rules(), &mut self.kron);
+                    self.ridge.solve_with(&self.a, y, &mut flat.cons, |g| {
+                        gram_kron(wbar, x, n, r, kron, g);
+                    })
+                }
                 Lse::Ridge => self.ridge.solve(&self.a, y, &mut flat.cons),
                 Lse::Recursive => self.ridge.solve_recursive(&self.a, y, &mut flat.cons),
             }

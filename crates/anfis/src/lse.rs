@@ -23,7 +23,7 @@ pub enum Lse {
 /// Solves MATLAB's consequent problem min ‖A p − y‖² + λ ‖p‖², λ = [`RIDGE_LAMBDA`].
 ///
 /// Method: the lower triangle of G = AᵀA + λI is accumulated from the rows of A (four rows
-/// per pass), factored by nalgebra's in-place Cholesky, and the solution is improved by one
+/// per pass; the learner uses the Kronecker structure of its rows instead), factored by nalgebra's in-place Cholesky, and the solution is improved by one
 /// step of iterative refinement whose residual r = y − A p is computed from A itself
 /// (corrected semi-normal equations). The ridge bounds κ(G) ≤ 1 + σ_max(A)²/λ, so G is
 /// always numerically positive definite for data of order 1, and the refinement step
@@ -140,6 +140,19 @@ impl RidgeSolver {
     /// definite (data many orders of magnitude from 1); [`AnfisError::DataShape`] if the
     /// slice lengths disagree.
     pub fn solve(&mut self, a: &[f64], y: &[f64], p: &mut [f64]) -> Result<()> {
+        let n = self.n;
+        self.solve_with(a, y, p, |g| normal_lower(a, n, g))
+    }
+
+    /// [`RidgeSolver::solve`] with the lower triangle of AᵀA supplied by `gram` (column-major
+    /// N × N, to be overwritten), for callers that know A's structure.
+    pub(crate) fn solve_with(
+        &mut self,
+        a: &[f64],
+        y: &[f64],
+        p: &mut [f64],
+        gram: impl FnOnce(&mut [f64]),
+    ) -> Result<()> {
         let (n, m) = (self.n, y.len());
         if a.len() != m * n || p.len() != n {
             return Err(AnfisError::DataShape {
@@ -152,7 +165,7 @@ impl RidgeSolver {
             self.r.resize(m, 0.0);
         }
         let mut g = self.g.take().unwrap_or_else(|| DMatrix::zeros(n, n));
-        normal_lower(a, n, g.as_mut_slice());
+        gram(g.as_mut_slice());
         for j in 0..n {
             g[(j, j)] += RIDGE_LAMBDA;
         }
@@ -218,6 +231,89 @@ fn normal_lower(a: &[f64], n: usize, g: &mut [f64]) {
     }
 }
 
+/// Scratch buffers for [`gram_kron`].
+#[derive(Debug, Clone)]
+pub(crate) struct KronScratch {
+    /// (K(K+1)/2) × (R(R+1)/2) accumulators Σ_k x̃_i x̃_j · w̄_r w̄_s.
+    h: Vec<f64>,
+    u: Vec<f64>,
+    v: Vec<f64>,
+    xt: Vec<f64>,
+}
+
+impl KronScratch {
+    pub(crate) fn new(n_inputs: usize, n_rules: usize) -> Self {
+        let k = n_inputs + 1;
+        let (nij, npairs) = (k * (k + 1) / 2, n_rules * (n_rules + 1) / 2);
+        Self {
+            h: vec![0.0; nij * npairs],
+            u: vec![0.0; npairs],
+            v: vec![0.0; nij],
+            xt: vec![0.0; k],
+        }
+    }
+}
+
+/// Lower triangle of AᵀA for the linear-consequent regression A_k = w̄_k ⊗ [x_k, 1]:
+/// G[(r,i),(s,j)] = Σ_k (w̄_r w̄_s)_k (x̃_i x̃_j)_k, accumulated over the unique products
+/// (R(R+1)/2 · K(K+1)/2 per row instead of N(N+1)/2), then scattered into `g`.
+pub(crate) fn gram_kron(
+    wbar: &[f64],
+    x: &[f64],
+    n: usize,
+    n_rules: usize,
+    s: &mut KronScratch,
+    g: &mut [f64],
+) {
+    let k = n + 1;
+    let npairs = n_rules * (n_rules + 1) / 2;
+    s.h.fill(0.0);
+    for (w, xr) in wbar.chunks_exact(n_rules).zip(x.chunks_exact(n)) {
+        s.xt[..n].copy_from_slice(xr);
+        s.xt[n] = 1.0;
+        let mut q = 0;
+        for r in 0..n_rules {
+            let wr = w[r];
+            for (uq, &ws) in s.u[q..q + r + 1].iter_mut().zip(&w[..=r]) {
+                *uq = wr * ws;
+            }
+            q += r + 1;
+        }
+        let mut q = 0;
+        for i in 0..k {
+            for j in 0..=i {
+                s.v[q] = s.xt[i] * s.xt[j];
+                q += 1;
+            }
+        }
+        for (row, &c) in s.h.chunks_exact_mut(npairs).zip(&s.v) {
+            for (hq, &uq) in row.iter_mut().zip(&s.u) {
+                *hq += c * uq;
+            }
+        }
+    }
+    let big_n = n_rules * k;
+    let sym = |i: usize, j: usize| {
+        if i >= j {
+            i * (i + 1) / 2 + j
+        } else {
+            j * (j + 1) / 2 + i
+        }
+    };
+    for r in 0..n_rules {
+        for sr in 0..=r {
+            let pair = r * (r + 1) / 2 + sr;
+            for i in 0..k {
+                let jmax = if r == sr { i + 1 } else { k };
+                for j in 0..jmax {
+                    let (row, col) = (r * k + i, sr * k + j);
+                    g[col * big_n + row] = s.h[sym(i, j) * npairs + pair];
+                }
+            }
+        }
+    }
+}
+
 /// out = Aᵀ v, A row-major with N columns.
 fn tr_mul_vec(a: &[f64], n: usize, v: &[f64], out: &mut [f64]) {
     out.fill(0.0);
@@ -232,4 +328,47 @@ fn tr_mul_vec(a: &[f64], n: usize, v: &[f64], out: &mut [f64]) {
 #[inline]
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kronecker_gram_equals_the_dense_one() {
+        let (m, n, r) = (37, 3, 5);
+        let k = n + 1;
+        let mut state = 12345u64;
+        let mut rnd = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let x: Vec<f64> = (0..m * n).map(|_| 4.0 * rnd() - 2.0).collect();
+        let wbar: Vec<f64> = (0..m * r).map(|_| rnd()).collect();
+        let big_n = r * k;
+        let mut a = vec![0.0; m * big_n];
+        for row in 0..m {
+            for q in 0..r {
+                for i in 0..n {
+                    a[row * big_n + q * k + i] = wbar[row * r + q] * x[row * n + i];
+                }
+                a[row * big_n + q * k + n] = wbar[row * r + q];
+            }
+        }
+        let mut dense = vec![0.0; big_n * big_n];
+        normal_lower(&a, big_n, &mut dense);
+        let mut kron = vec![0.0; big_n * big_n];
+        gram_kron(&wbar, &x, n, r, &mut KronScratch::new(n, r), &mut kron);
+        for col in 0..big_n {
+            for row in col..big_n {
+                let (d, g) = (dense[col * big_n + row], kron[col * big_n + row]);
+                assert!(
+                    (d - g).abs() <= 1e-12 * (1.0 + d.abs()),
+                    "({row},{col}): {d} vs {g}"
+                );
+            }
+        }
+    }
 }
