@@ -362,7 +362,8 @@ impl DomainConfig {
 /// All train with command-line `anfis` (hybrid learning, adaptive step size from 0.01) for
 /// [`DEFAULT_EPOCHS`] epochs, keeping the checking-best system. The paper used the ANFIS
 /// Editor (`algorithm = "editor"`): its fixed step of 0.01 stalls once a step of that length
-/// no longer lowers the error, which leaves the B J⁻¹ maps up to 3 times less accurate here.
+/// no longer lowers the error, which leaves the low-cost B J⁻¹ maps 2.5–6 times less accurate
+/// (maximum error) here; the accurate ones end about as accurate either way.
 /// The structured setup uses 4 trimf with linear outputs: with the compiled evaluator a trimf
 /// map evaluates 2 rules whatever the number of MFs, and 4 MFs bring every factor within
 /// 1.5 % of its range (3 gbellmf reach the same accuracy at 1.5× the flops plus exponentials).
