@@ -8,7 +8,9 @@ use std::time::Instant;
 
 use anyhow::Context as _;
 use fuzzymap_arm::{Arm, Vec2};
-use fuzzymap_mapping::{train_all, write_atomic, Domain, MappingConfig, MappingReport};
+use fuzzymap_mapping::{
+    paper_error, train_all, write_atomic, Domain, MappingConfig, MappingReport, TrainingSummary,
+};
 use indicatif::{ProgressBar, ProgressStyle};
 
 /// Arguments of `fuzzymap train`.
@@ -105,13 +107,15 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
     let domain = Domain::new(&exp.mapping.domain);
     let report = MappingReport::compute(&exp.arm, &domain, &trained.maps, Some(&exp.positions))?;
     write_json(&args.out.join("mapping.json"), &report.to_json())?;
-    write_json(
-        &args.out.join("mapping_details.json"),
-        &report.details_json(),
-    )?;
+    let mut details = report.details_json();
+    if let serde_json::Value::Object(o) = &mut details {
+        o.insert("training".into(), training_json(&trained.summaries));
+    }
+    write_json(&args.out.join("mapping_details.json"), &details)?;
     if !args.quiet {
         println!("{}", report.error_tables());
         println!("{}", report.stability_table());
+        println!("{}", checking_table(&trained.summaries));
         println!(
             "trained {} maps in {seconds:.2} s; wrote {}",
             trained.summaries.len(),
@@ -122,4 +126,48 @@ pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
         eprintln!("warning: a stability precondition of section 4 fails (see the table)");
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Per map: epochs, termination and the best training/checking RMSE of ANFIS.
+fn training_json(summaries: &[TrainingSummary]) -> serde_json::Value {
+    let mut top = serde_json::Map::new();
+    for s in summaries {
+        let entry = top
+            .entry(s.setup.clone())
+            .or_insert_with(|| serde_json::Value::Object(serde_json::Map::new()));
+        if let serde_json::Value::Object(o) = entry {
+            o.insert(
+                s.element.clone(),
+                serde_json::json!({
+                    "epochs": s.epochs,
+                    "termination": format!("{:?}", s.termination),
+                    "pairs": s.pairs,
+                    "best_trn_epoch": s.best_trn.0,
+                    "best_trn_rmse": s.best_trn.1,
+                    "best_chk_epoch": s.best_chk.map(|c| c.0),
+                    "best_chk_rmse": s.best_chk.map(|c| c.1),
+                }),
+            );
+        }
+    }
+    serde_json::Value::Object(top)
+}
+
+/// The checking RMSE of each map (what the ANFIS Editor shows as the testing error) beside
+/// the paper's "calculated error".
+fn checking_table(summaries: &[TrainingSummary]) -> String {
+    let mut t = String::from(
+        "ANFIS checking RMSE (offset grid; the ANFIS Editor's testing error) beside the paper\n",
+    );
+    for s in summaries {
+        let Some((epoch, rmse)) = s.best_chk else {
+            continue;
+        };
+        let paper = paper_error(&s.setup, &s.element).map_or("-".into(), |v| format!("{v:.3}"));
+        t.push_str(&format!(
+            "  {:<15} {:<5} {rmse:>11.4e} (epoch {epoch:>4})  paper {paper}\n",
+            s.setup, s.element
+        ));
+    }
+    t
 }
