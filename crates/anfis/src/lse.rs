@@ -101,9 +101,10 @@ impl RidgeSolver {
                     *v += sij * aj;
                 }
             }
-            for (j, t) in ta.iter_mut().enumerate() {
-                *t = dot(row, &sm[j * n..(j + 1) * n]);
-            }
+            // t = aᵀS equals s = S a bit for bit: S stays exactly symmetric (it starts
+            // diagonal and every update subtracts s_i t_j / d with t = s), and both sums run
+            // over the same products in the same order.
+            ta.copy_from_slice(sa);
             let denom = 1.0 + dot(row, sa);
             for (j, &tj) in ta.iter().enumerate() {
                 let col = &mut sm[j * n..(j + 1) * n];
@@ -236,9 +237,10 @@ fn normal_lower(a: &[f64], n: usize, g: &mut [f64]) {
 pub(crate) struct KronScratch {
     /// (K(K+1)/2) × (R(R+1)/2) accumulators Σ_k x̃_i x̃_j · w̄_r w̄_s.
     h: Vec<f64>,
+    /// Four rows of pair products w̄_r w̄_s.
     u: Vec<f64>,
+    /// Four rows of products x̃_i x̃_j.
     v: Vec<f64>,
-    xt: Vec<f64>,
 }
 
 impl KronScratch {
@@ -247,16 +249,36 @@ impl KronScratch {
         let (nij, npairs) = (k * (k + 1) / 2, n_rules * (n_rules + 1) / 2);
         Self {
             h: vec![0.0; nij * npairs],
-            u: vec![0.0; npairs],
-            v: vec![0.0; nij],
-            xt: vec![0.0; k],
+            u: vec![0.0; 4 * npairs],
+            v: vec![0.0; 4 * nij],
+        }
+    }
+}
+
+/// Unique products of one regression row: u = (w̄_r w̄_s)_{r≥s}, v = (x̃_i x̃_j)_{i≥j}.
+fn row_products(w: &[f64], x: &[f64], u: &mut [f64], v: &mut [f64]) {
+    let mut q = 0;
+    for (r, &wr) in w.iter().enumerate() {
+        for (uq, &ws) in u[q..=q + r].iter_mut().zip(&w[..=r]) {
+            *uq = wr * ws;
+        }
+        q += r + 1;
+    }
+    let n = x.len();
+    let xt = |i: usize| if i < n { x[i] } else { 1.0 };
+    let mut q = 0;
+    for i in 0..=n {
+        for j in 0..=i {
+            v[q] = xt(i) * xt(j);
+            q += 1;
         }
     }
 }
 
 /// Lower triangle of AᵀA for the linear-consequent regression A_k = w̄_k ⊗ [x_k, 1]:
 /// G[(r,i),(s,j)] = Σ_k (w̄_r w̄_s)_k (x̃_i x̃_j)_k, accumulated over the unique products
-/// (R(R+1)/2 · K(K+1)/2 per row instead of N(N+1)/2), then scattered into `g`.
+/// (R(R+1)/2 · K(K+1)/2 per row instead of N(N+1)/2, four rows per pass), then scattered
+/// into `g`.
 pub(crate) fn gram_kron(
     wbar: &[f64],
     x: &[f64],
@@ -266,31 +288,42 @@ pub(crate) fn gram_kron(
     g: &mut [f64],
 ) {
     let k = n + 1;
-    let npairs = n_rules * (n_rules + 1) / 2;
+    let (nij, npairs) = (k * (k + 1) / 2, n_rules * (n_rules + 1) / 2);
     s.h.fill(0.0);
-    for (w, xr) in wbar.chunks_exact(n_rules).zip(x.chunks_exact(n)) {
-        s.xt[..n].copy_from_slice(xr);
-        s.xt[n] = 1.0;
-        let mut q = 0;
-        for r in 0..n_rules {
-            let wr = w[r];
-            for (uq, &ws) in s.u[q..q + r + 1].iter_mut().zip(&w[..=r]) {
-                *uq = wr * ws;
-            }
-            q += r + 1;
+    let m = wbar.len() / n_rules.max(1);
+    let mut row = 0;
+    while row < m {
+        let rows = (m - row).min(4);
+        for t in 0..rows {
+            let kk = row + t;
+            row_products(
+                &wbar[kk * n_rules..(kk + 1) * n_rules],
+                &x[kk * n..(kk + 1) * n],
+                &mut s.u[t * npairs..(t + 1) * npairs],
+                &mut s.v[t * nij..(t + 1) * nij],
+            );
         }
-        let mut q = 0;
-        for i in 0..k {
-            for j in 0..=i {
-                s.v[q] = s.xt[i] * s.xt[j];
-                q += 1;
+        let (u, v) = (&s.u, &s.v);
+        for (ij, h) in s.h.chunks_exact_mut(npairs).enumerate() {
+            if rows == 4 {
+                let (c0, c1, c2, c3) = (v[ij], v[nij + ij], v[2 * nij + ij], v[3 * nij + ij]);
+                let (u0, rest) = u.split_at(npairs);
+                let (u1, rest) = rest.split_at(npairs);
+                let (u2, u3) = rest.split_at(npairs);
+                let it = h.iter_mut().zip(u0).zip(u1).zip(u2).zip(&u3[..npairs]);
+                for ((((hq, a0), a1), a2), a3) in it {
+                    *hq += c0 * a0 + c1 * a1 + c2 * a2 + c3 * a3;
+                }
+            } else {
+                for t in 0..rows {
+                    let c = v[t * nij + ij];
+                    for (hq, &uq) in h.iter_mut().zip(&u[t * npairs..(t + 1) * npairs]) {
+                        *hq += c * uq;
+                    }
+                }
             }
         }
-        for (row, &c) in s.h.chunks_exact_mut(npairs).zip(&s.v) {
-            for (hq, &uq) in row.iter_mut().zip(&s.u) {
-                *hq += c * uq;
-            }
-        }
+        row += rows;
     }
     let big_n = n_rules * k;
     let sym = |i: usize, j: usize| {
