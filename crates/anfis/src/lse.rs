@@ -16,7 +16,7 @@ pub enum Lse {
     #[default]
     Ridge,
     /// [`RidgeSolver::solve_recursive`]: MATLAB's recursive least squares row by row, with
-    /// its rounding behaviour (slower: 4·m·N² flops per epoch).
+    /// its rounding behaviour (slower: 3·m·N² flops per epoch).
     Recursive,
 }
 
@@ -70,7 +70,7 @@ impl RidgeSolver {
     /// s = S a_k, t = a_kᵀ S, S ← S − s t / (1 + a_kᵀ s), p ← p + S a_k (y_k − a_kᵀ p).
     /// In exact arithmetic this is the ridge problem of [`RidgeSolver::solve`]; in floating
     /// point its rounding error is about 10⁻¹⁰ relative, which on problems with a symmetric
-    /// saddle (sinc) decides where training goes once the step size has grown. Costs 4·m·N²
+    /// saddle (sinc) decides where training goes once the step size has grown. Costs 3·m·N²
     /// flops against m·N²/2; allocates nothing after the first call.
     ///
     /// # Errors

@@ -6,7 +6,9 @@
 //! `--check-out` the checking-best, `--history` the learning curve
 //! `epoch,trn_rmse,chk_rmse,step_size`. Files are written atomically (a temporary file in the
 //! same directory, then a rename). A progress bar is drawn on stderr when it is a terminal;
-//! `--quiet` prints nothing but errors; otherwise a summary goes to stdout.
+//! `--quiet` prints nothing but errors; otherwise a summary goes to stdout. `--lse recursive`
+//! solves the consequents with MATLAB's recursive least squares instead of the (default)
+//! ridge solve; see the fuzzymap-anfis README for when that matters.
 
 use core::fmt::Write as _;
 use std::io::IsTerminal;
