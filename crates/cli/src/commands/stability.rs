@@ -11,7 +11,7 @@ use super::train::load_experiment;
 /// Arguments of `fuzzymap stability`.
 #[derive(Debug, clap::Args)]
 pub(crate) struct Args {
-    /// Directory of maps: DIR/<setup>/<element>.fis with <setup> jt*, bjinv* or structured*.
+    /// Directory of maps: DIR/SETUP/ELEMENT.fis with SETUP jt*, bjinv* or structured*.
     #[arg(long, value_name = "DIR")]
     maps: PathBuf,
     /// Experiment file (TOML): `[arm]`, `[mapping.domain]` (the domain and grid checked) and

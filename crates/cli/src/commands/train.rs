@@ -21,7 +21,7 @@ pub(crate) struct Args {
     /// Default: the paper's experiment embedded in the binary.
     #[arg(long, value_name = "FILE")]
     experiment: Option<PathBuf>,
-    /// Output directory: DIR/<setup>/<element>.fis, DIR/mapping.json, DIR/mapping_details.json.
+    /// Output directory: DIR/SETUP/ELEMENT.fis, DIR/mapping.json, DIR/mapping_details.json.
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
     /// Print nothing but errors.
