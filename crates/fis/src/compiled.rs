@@ -8,7 +8,9 @@
 //! with other MF types (gbellmf, gaussmf, …, never exactly zero) are "dense": all their MFs
 //! are active, and the path saves only the rule decoding. With the rules in grid order the
 //! sums run in the same order as in [`Fis::evaluate`], so both paths give bit-identical
-//! results.
+//! results, except on the specialised kernels of `kernel.rs` (one or two trimf inputs, the
+//! paper's low-cost and structured maps): they multiply by reciprocals precomputed at compile
+//! time instead of dividing, and differ from [`Fis::evaluate`] by a few ulps.
 
 use alloc::vec;
 use alloc::vec::Vec;
@@ -17,6 +19,7 @@ use fuzzymap_real::Real;
 
 use crate::error::{FisError, Result};
 use crate::eval::{finish, linear, Firing, NoFirePolicy};
+use crate::kernel::{AnyLine, Kernel, PieceSpec};
 use crate::mf::trimf;
 use crate::model::{AndMethod, Connection, Consequent, Defuzz, Fis, MembershipFn};
 
@@ -56,6 +59,8 @@ struct Piece<R> {
     abc: [R; 3],
     /// MF index × stride: the MF's offset in the combination index.
     off: usize,
+    /// The MF's index (None for padding).
+    mf: Option<usize>,
 }
 
 /// The MFs that may be non-zero in one segment of a trimf input's line.
@@ -172,6 +177,7 @@ impl<R: Real> GridInput<R> {
                 d: R::ONE,
                 abc: [R::ZERO; 3],
                 off: 0,
+                mf: None,
             };
             let mut seg = Segment {
                 len: 0,
@@ -205,6 +211,7 @@ impl<R: Real> GridInput<R> {
                             d,
                             abc: [a, b, c],
                             off: m * stride,
+                            mf: Some(m),
                         };
                         seg.len += 1;
                     }
@@ -225,6 +232,7 @@ impl<R: Real> GridInput<R> {
                     d: R::ONE,
                     abc: [R::ZERO; 3],
                     off: 0,
+                    mf: None,
                 };
             }
             seg.len = max_active as u8;
@@ -234,6 +242,37 @@ impl<R: Real> GridInput<R> {
             stride,
             max_active,
         })
+    }
+
+    /// This input as a [`AnyLine`] of the specialised kernels (trimf inputs only).
+    fn line(&self, mfs: &[MembershipFn<R>]) -> Option<AnyLine<R>> {
+        let Active::Segments { breaks, segments } = &self.active else {
+            return None;
+        };
+        let abc: Vec<[R; 3]> = mfs
+            .iter()
+            .map(|m| match m {
+                MembershipFn::Trimf(p) => Some(*p),
+                _ => None,
+            })
+            .collect::<Option<_>>()?;
+        let specs: Vec<Vec<PieceSpec>> = segments
+            .iter()
+            .map(|seg| {
+                seg.piece[..seg.len as usize]
+                    .iter()
+                    .filter_map(|pc| {
+                        pc.mf.map(|mf| PieceSpec {
+                            mf,
+                            off: pc.off,
+                            rising: matches!(pc.edge, Edge::Rising),
+                            degenerate: matches!(pc.edge, Edge::Full),
+                        })
+                    })
+                    .collect()
+            })
+            .collect();
+        AnyLine::new(breaks.clone(), abc, &specs, self.max_active)
     }
 
     /// Writes the active degrees μ and their combination offsets into `mu`/`off`; returns
@@ -296,8 +335,17 @@ impl<R: Real> GridInput<R> {
 /// [`MAX_GRID_INPUTS`] inputs. trimf inputs (at most [`MAX_ACTIVE`] MFs overlapping at any
 /// x) are evaluated through their active MFs only; inputs of other MF types have all their MFs
 /// active (at most 32 active MFs over all inputs). Gives the same numbers as
-/// [`Fis::evaluate`] (bit-identical when the rules are in grid order, last input varying
-/// fastest) and allocates nothing per evaluation.
+/// [`Fis::evaluate`] and allocates nothing per evaluation.
+///
+/// **Rounding.** Systems of one or two trimf inputs (at most 4, resp. 3, MFs overlapping)
+/// take a specialised kernel: fixed-size state, unrolled rule combinations, and each degree
+/// computed as (x − a)·(1/(b − a)) or (x − c)·(−1/(c − b)) with the reciprocal precomputed at
+/// compile time, so one evaluation performs a single division (Σ w z / Σ w). Its results
+/// differ from MATLAB's divisions in [`Fis::evaluate`] (the reference) by a few ulps (the
+/// conformance sets agree within 1e-12 relative in f64); segments with degenerate pieces
+/// (shoulder end points, point MFs) use the full `trimf` and stay exact. Every other layout
+/// is bit-identical to [`Fis::evaluate`] when the rules are in grid order (last input
+/// varying fastest).
 #[derive(Debug, Clone)]
 pub struct CompiledGrid<R> {
     inputs: Vec<GridInput<R>>,
@@ -308,6 +356,8 @@ pub struct CompiledGrid<R> {
     defuzz: Defuzz,
     midpoint: R,
     fis: Fis<R>,
+    /// The specialised one- or two-input trimf kernel, when it applies.
+    kernel: Option<Kernel<R>>,
 }
 
 impl<R: Real> CompiledGrid<R> {
@@ -388,6 +438,7 @@ impl<R: Real> CompiledGrid<R> {
                 }
             }
         }
+        let kernel = Self::kernel(fis, &inputs, &table, width);
         Ok(Self {
             inputs,
             table,
@@ -395,7 +446,32 @@ impl<R: Real> CompiledGrid<R> {
             defuzz: fis.defuzz,
             midpoint: fis.output_midpoint(0),
             fis: fis.clone(),
+            kernel,
         })
+    }
+
+    /// The specialised kernel for one or two trimf inputs (None otherwise).
+    fn kernel(
+        fis: &Fis<R>,
+        inputs: &[GridInput<R>],
+        table: &[R],
+        width: usize,
+    ) -> Option<Kernel<R>> {
+        let mfs = |i: usize| -> Option<Vec<MembershipFn<R>>> {
+            Some(
+                fis.inputs
+                    .get(i)?
+                    .terms
+                    .iter()
+                    .map(|t| t.mf.clone())
+                    .collect(),
+            )
+        };
+        match inputs {
+            [g0] => Kernel::one(g0.line(&mfs(0)?)?, table, width),
+            [g0, g1] => Kernel::two(g0.line(&mfs(0)?)?, g1.line(&mfs(1)?)?, table, width),
+            _ => None,
+        }
     }
 
     /// The system this was compiled from.
@@ -434,6 +510,15 @@ impl<R: Real> CompiledGrid<R> {
                 found: outputs.len(),
             });
         };
+        if let Some(kernel) = &self.kernel {
+            if inputs.iter().all(|x| x.is_finite()) {
+                let (num, den) = kernel.sums(inputs);
+                *out = num;
+                return finish(core::slice::from_mut(out), den, self.defuzz, policy, |_| {
+                    self.midpoint
+                });
+            }
+        }
         let mut mu = [R::ZERO; MAX_TOTAL_ACTIVE];
         let mut off = [0usize; MAX_TOTAL_ACTIVE];
         let mut start = [0usize; MAX_GRID_INPUTS + 1];

@@ -49,6 +49,9 @@ impl core::fmt::Display for EvalPath {
 /// # Ok::<(), fuzzymap_fis::FisError>(())
 /// ```
 #[derive(Debug, Clone)]
+// The compiled variant is the large one and the hot path: boxing it would add an indirection
+// to every evaluation.
+#[allow(clippy::large_enum_variant)]
 pub enum Evaluator<R> {
     /// The compiled grid path.
     Compiled(CompiledGrid<R>),

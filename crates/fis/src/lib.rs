@@ -11,6 +11,7 @@ mod eval;
 mod evaluator;
 #[cfg(feature = "std")]
 mod fisfile;
+mod kernel;
 mod mf;
 mod model;
 mod validate;

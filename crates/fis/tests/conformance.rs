@@ -85,11 +85,14 @@ fn every_set_matches_expected_on_every_path() {
                 let mut yc = vec![0.0; m];
                 c.evaluate(x, &mut yc, NoFirePolicy::Midpoint).unwrap();
                 check(&set.name, "compiled", &yc, want, x);
-                assert_eq!(
-                    yc[0].to_bits(),
-                    y[0].to_bits(),
-                    "{}: compiled and general differ at {x:?}",
-                    set.name
+                // The one- and two-input trimf kernels multiply by precomputed reciprocals
+                // (not bit-identical to MATLAB's divisions); the rest is bit-identical.
+                assert!(
+                    (yc[0] - y[0]).abs() <= 1e-12 * y[0].abs().max(1.0),
+                    "{}: compiled {} and general {} differ at {x:?}",
+                    set.name,
+                    yc[0],
+                    y[0]
                 );
             }
         }
@@ -150,7 +153,12 @@ fn f32_is_close_to_expected() {
 #[test]
 fn compiled_path_does_fewer_operations() {
     use fuzzymap_real::{Counted, OpCounts};
-    for name in ["t02", "t03"] {
+    // (flops, divisions, comparisons, transcendentals) per evaluation on the compiled path:
+    // t02 ([3 2] trimf, constant) takes the two-input kernel: 2 × 2 degrees (a subtraction
+    // and a multiplication by a precomputed reciprocal each), 4 rules, one division Σwz/Σw,
+    // and one comparison per vertex for the segment search; t03 ([3 3] gbellmf, linear) is
+    // dense: 6 degrees with a division each, 9 rules, 9 linear consequents.
+    for (name, expected) in [("t02", (24, 1, 9, 0)), ("t03", (111, 13, 0, 0))] {
         let set = sets()
             .into_iter()
             .find(|s| s.name.starts_with(name))
@@ -191,6 +199,7 @@ fn compiled_path_does_fewer_operations() {
             per(&general_ops),
             per(&compiled_ops)
         );
+        assert_eq!(per(&compiled_ops), expected, "{name}");
         assert!(compiled_ops.flops() < general_ops.flops());
         assert!(compiled_ops.divisions <= general_ops.divisions);
         assert_eq!(compiled_ops.transcendentals, 0);

@@ -357,8 +357,9 @@ proptest! {
             let fa = fis.evaluate(&x, &mut a, NoFirePolicy::Nan).unwrap();
             let fb = c.evaluate(&x, &mut b, NoFirePolicy::Nan).unwrap();
             prop_assert_eq!(fa, fb);
-            // Grid order: the same sums in the same order, bit for bit.
-            prop_assert_eq!(a[0].to_bits(), b[0].to_bits(), "{:?}: {} vs {}", x, a[0], b[0]);
+            // Grid order: the same sums in the same order; the one- and two-input trimf
+            // kernels multiply by reciprocals (a few ulps), the other layouts are bit-identical.
+            prop_assert!((a[0] - b[0]).abs() <= 1e-12 * a[0].abs().max(1.0) || (a[0].is_nan() && b[0].is_nan()), "{:?}: {} vs {}", x, a[0], b[0]);
         }
     }
 
@@ -390,7 +391,8 @@ proptest! {
             let y32 = ev32.eval1(&x32, NoFirePolicy::Nan).unwrap();
             let mut g = [0.0f32];
             general32.evaluate(&x32, &mut g, NoFirePolicy::Nan).unwrap();
-            prop_assert_eq!(g[0].to_bits(), y32.to_bits());
+            // Reciprocals on the compiled trimf kernels: a few f32 ulps of the O(100) terms.
+            prop_assert!((g[0] - y32).abs() <= 1e-4 * g[0].abs().max(1.0) || (g[0].is_nan() && y32.is_nan()), "{} vs {}", g[0], y32);
             let xr: Vec<f64> = x32.iter().map(|v| f64::from(*v)).collect();
             let yr = ev64.eval1(&xr, NoFirePolicy::Nan).unwrap();
             if yr.is_nan() {

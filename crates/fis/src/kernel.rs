@@ -1,0 +1,321 @@
+//! Specialised kernels of the compiled path for one- and two-input trimf grids (the paper's
+//! fuzzy maps: one input, the angle or the radius; two inputs, angle and radius).
+//!
+//! Method: as in the general compiled path, each input's line is cut at the MF vertices into
+//! segments, and in each segment only a fixed set of MFs can be non-zero. Here every segment
+//! holds exactly `K` slots (a compile-time constant, padded with zero slots), each active MF
+//! is one edge written as μ = (x − p)·k with the reciprocal k = 1/(b − a) (rising edge,
+//! p = a) or k = −1/(c − b) (falling edge, p = c) precomputed at compile time, and the
+//! K (one input) or K₀·K₁ (two inputs) rule combinations are unrolled. One evaluation then
+//! costs one branch-free segment search per input, K subtractions and multiplications per
+//! input for the degrees, one multiplication per two-input rule for w, the consequents, and a
+//! single division Σ w z / Σ w.
+//!
+//! **Rounding.** Multiplying by a rounded reciprocal is not bit-identical to MATLAB's division
+//! (x − a)/(b − a): each degree differs by at most about one ulp, so an output differs from
+//! [`crate::Fis::evaluate`] (the MATLAB reference, bit-exact to `evalfis`'s formulas) by a few
+//! ulps relative to the larger terms of the sums (well within the conformance tolerance of
+//! 1e-12 relative in f64). The trade buys one division per active MF (4 of the 5 divisions of
+//! a two-input map, 2 of 3 of a one-input map): divisions cost tens of cycles on the FPU-less
+//! embedded cores the paper targets, and they bound the latency on desktop cores too.
+//!
+//! Degenerate pieces (a right shoulder whose only non-zero point is a segment's start, a
+//! point MF, or an edge whose reciprocal overflows) mark their segment `exact`: there each
+//! slot's degree is MATLAB's full `trimf`, so such segments stay bit-exact.
+
+use alloc::vec::Vec;
+
+use fuzzymap_real::Real;
+
+use crate::mf::trimf;
+
+/// Marks a padding slot in [`Seg::mf`].
+const NONE: u8 = u8::MAX;
+
+/// One segment of a trimf input's line, with exactly `K` slots.
+#[derive(Debug, Clone, Copy)]
+struct Seg<R, const K: usize> {
+    /// a (rising edge) or c (falling edge); 0 in padding slots.
+    p: [R; K],
+    /// 1/(b − a) (rising) or −1/(c − b) (falling), 1/unit of the input; 0 in padding slots.
+    k: [R; K],
+    /// The MF's offset in the combination index (MF index × stride); 0 in padding slots.
+    off: [usize; K],
+    /// The MF index per slot ([`NONE`] for padding), for `exact` segments.
+    mf: [u8; K],
+    /// Evaluate every slot with the full `trimf` (degenerate pieces in this segment).
+    exact: bool,
+}
+
+/// A trimf input compiled to `K`-slot segments.
+#[derive(Debug, Clone)]
+pub(crate) struct Line<R, const K: usize> {
+    /// Sorted distinct vertices; segment j is [breaks[j−1], breaks[j]).
+    breaks: Vec<R>,
+    /// breaks.len() + 1 segments.
+    segs: Vec<Seg<R, K>>,
+    /// The trimf parameters [a b c] per MF (for `exact` segments).
+    abc: Vec<[R; 3]>,
+}
+
+/// An active MF of one segment, as the builder hands it over.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PieceSpec {
+    /// MF index (0-based).
+    pub(crate) mf: usize,
+    /// The MF's offset in the combination index.
+    pub(crate) off: usize,
+    /// Rising edge (x − a)/(b − a) if true, falling (c − x)/(c − b) if false.
+    pub(crate) rising: bool,
+    /// Needs the full `trimf`.
+    pub(crate) degenerate: bool,
+}
+
+impl<R: Real, const K: usize> Line<R, K> {
+    /// Builds the line from the sorted vertices, the MFs' parameters and, per segment, its
+    /// active pieces (at most `K`). `None` if a segment has more than `K` pieces or an MF
+    /// index does not fit the slot type.
+    pub(crate) fn new(
+        breaks: Vec<R>,
+        abc: Vec<[R; 3]>,
+        segments: &[Vec<PieceSpec>],
+    ) -> Option<Self> {
+        if abc.len() >= usize::from(NONE) || segments.len() != breaks.len() + 1 {
+            return None;
+        }
+        let mut segs = Vec::with_capacity(segments.len());
+        for pieces in segments {
+            if pieces.len() > K {
+                return None;
+            }
+            let mut seg = Seg {
+                p: [R::ZERO; K],
+                k: [R::ZERO; K],
+                off: [0; K],
+                mf: [NONE; K],
+                exact: false,
+            };
+            for (i, pc) in pieces.iter().enumerate() {
+                let [a, b, c] = *abc.get(pc.mf)?;
+                let (p, k) = if pc.rising {
+                    (a, R::ONE / (b - a))
+                } else {
+                    (c, -(R::ONE / (c - b)))
+                };
+                seg.exact |= pc.degenerate || !k.is_finite();
+                seg.p[i] = p;
+                seg.k[i] = k;
+                seg.off[i] = pc.off;
+                seg.mf[i] = pc.mf as u8;
+            }
+            if seg.exact {
+                // The slots are then evaluated by `trimf`; keep the edge data unused.
+                seg.k = [R::ZERO; K];
+                seg.p = [R::ZERO; K];
+            }
+            segs.push(seg);
+        }
+        Some(Self { breaks, segs, abc })
+    }
+
+    /// The K slot degrees μ and combination offsets at a finite `x` (all zero outside the
+    /// support).
+    #[inline(always)]
+    fn degrees(&self, x: R) -> ([R; K], [usize; K]) {
+        // Few vertices: a branch-free count beats a binary search's mispredictions.
+        let j: usize = self.breaks.iter().map(|b| usize::from(*b <= x)).sum();
+        let Some(seg) = self.segs.get(j) else {
+            return ([R::ZERO; K], [0; K]);
+        };
+        let mut mu = [R::ZERO; K];
+        if seg.exact {
+            for (m, &i) in mu.iter_mut().zip(&seg.mf) {
+                if let Some(&[a, b, c]) = self.abc.get(usize::from(i)) {
+                    *m = trimf(x, a, b, c);
+                }
+            }
+        } else {
+            for ((m, &p), &k) in mu.iter_mut().zip(&seg.p).zip(&seg.k) {
+                *m = (x - p) * k;
+            }
+        }
+        (mu, seg.off)
+    }
+}
+
+/// A one-input map: Σ w z and Σ w over the `K` active MFs.
+#[derive(Debug, Clone)]
+pub(crate) struct One<R, const K: usize> {
+    line: Line<R, K>,
+    /// Per MF `[p, r]`: z = p·x + r (linear) or r (constant).
+    z: Vec<[R; 2]>,
+    linear: bool,
+}
+
+impl<R: Real, const K: usize> One<R, K> {
+    #[inline(always)]
+    fn sums(&self, x: R) -> (R, R) {
+        let (mu, off) = self.line.degrees(x);
+        let (mut num, mut den) = (R::ZERO, R::ZERO);
+        for (&w, &o) in mu.iter().zip(&off) {
+            let [p, r] = self.z.get(o).copied().unwrap_or([R::ZERO; 2]);
+            let z = if self.linear { p * x + r } else { r };
+            den += w;
+            num += w * z;
+        }
+        (num, den)
+    }
+}
+
+/// A two-input map: Σ w z and Σ w over the K0 × K1 active combinations (second input fastest).
+#[derive(Debug, Clone)]
+pub(crate) struct Two<R, const K0: usize, const K1: usize> {
+    l0: Line<R, K0>,
+    l1: Line<R, K1>,
+    /// Per combination `[p1, p2, r]`: z = p1 x1 + p2 x2 + r (linear) or r (constant).
+    z: Vec<[R; 3]>,
+    linear: bool,
+}
+
+impl<R: Real, const K0: usize, const K1: usize> Two<R, K0, K1> {
+    #[inline(always)]
+    fn sums(&self, x0: R, x1: R) -> (R, R) {
+        let (mu0, off0) = self.l0.degrees(x0);
+        let (mu1, off1) = self.l1.degrees(x1);
+        let (mut num, mut den) = (R::ZERO, R::ZERO);
+        for (&w0, &o0) in mu0.iter().zip(&off0) {
+            for (&w1, &o1) in mu1.iter().zip(&off1) {
+                let w = w0 * w1;
+                let [p1, p2, r] = self.z.get(o0 + o1).copied().unwrap_or([R::ZERO; 3]);
+                let z = if self.linear {
+                    p1 * x0 + p2 * x1 + r
+                } else {
+                    r
+                };
+                den += w;
+                num += w * z;
+            }
+        }
+        (num, den)
+    }
+}
+
+/// A compiled line of any supported slot count.
+#[derive(Debug, Clone)]
+pub(crate) enum AnyLine<R> {
+    /// Two slots.
+    K2(Line<R, 2>),
+    /// Three slots.
+    K3(Line<R, 3>),
+    /// Four slots.
+    K4(Line<R, 4>),
+}
+
+impl<R: Real> AnyLine<R> {
+    /// The line with the fewest slots (at least 2) that holds `max_active` pieces.
+    pub(crate) fn new(
+        breaks: Vec<R>,
+        abc: Vec<[R; 3]>,
+        segments: &[Vec<PieceSpec>],
+        max_active: usize,
+    ) -> Option<Self> {
+        match max_active {
+            0..=2 => Line::new(breaks, abc, segments).map(Self::K2),
+            3 => Line::new(breaks, abc, segments).map(Self::K3),
+            4 => Line::new(breaks, abc, segments).map(Self::K4),
+            _ => None,
+        }
+    }
+}
+
+/// A specialised kernel: one or two trimf inputs.
+#[derive(Debug, Clone)]
+pub(crate) enum Kernel<R> {
+    /// One input, 2 slots.
+    One2(One<R, 2>),
+    /// One input, 3 slots.
+    One3(One<R, 3>),
+    /// One input, 4 slots.
+    One4(One<R, 4>),
+    /// Two inputs, 2 × 2 slots.
+    Two22(Two<R, 2, 2>),
+    /// Two inputs, 2 × 3 slots.
+    Two23(Two<R, 2, 3>),
+    /// Two inputs, 3 × 2 slots.
+    Two32(Two<R, 3, 2>),
+    /// Two inputs, 3 × 3 slots.
+    Two33(Two<R, 3, 3>),
+}
+
+impl<R: Real> Kernel<R> {
+    /// The one-input kernel; `table` holds 1 (constant) or 2 (linear) coefficients per MF.
+    pub(crate) fn one(line: AnyLine<R>, table: &[R], width: usize) -> Option<Self> {
+        let linear = width == 2;
+        let z = rows::<R, 2>(table, width)?;
+        Some(match line {
+            AnyLine::K2(line) => Self::One2(One { line, z, linear }),
+            AnyLine::K3(line) => Self::One3(One { line, z, linear }),
+            AnyLine::K4(line) => Self::One4(One { line, z, linear }),
+        })
+    }
+
+    /// The two-input kernel; `table` holds 1 (constant) or 3 (linear) coefficients per
+    /// combination (second input fastest).
+    pub(crate) fn two(l0: AnyLine<R>, l1: AnyLine<R>, table: &[R], width: usize) -> Option<Self> {
+        let linear = width == 3;
+        let z = rows::<R, 3>(table, width)?;
+        Some(match (l0, l1) {
+            (AnyLine::K2(l0), AnyLine::K2(l1)) => Self::Two22(Two { l0, l1, z, linear }),
+            (AnyLine::K2(l0), AnyLine::K3(l1)) => Self::Two23(Two { l0, l1, z, linear }),
+            (AnyLine::K3(l0), AnyLine::K2(l1)) => Self::Two32(Two { l0, l1, z, linear }),
+            (AnyLine::K3(l0), AnyLine::K3(l1)) => Self::Two33(Two { l0, l1, z, linear }),
+            _ => return None,
+        })
+    }
+
+    /// Σ w z and Σ w at the finite inputs `x` (length checked by the caller).
+    #[inline]
+    pub(crate) fn sums(&self, x: &[R]) -> (R, R) {
+        let x0 = x.first().copied().unwrap_or(R::ZERO);
+        let x1 = x.get(1).copied().unwrap_or(R::ZERO);
+        match self {
+            Self::One2(k) => k.sums(x0),
+            Self::One3(k) => k.sums(x0),
+            Self::One4(k) => k.sums(x0),
+            Self::Two22(k) => k.sums(x0, x1),
+            Self::Two23(k) => k.sums(x0, x1),
+            Self::Two32(k) => k.sums(x0, x1),
+            Self::Two33(k) => k.sums(x0, x1),
+        }
+    }
+}
+
+/// The table as fixed rows of `N` (linear: all `N` coefficients, `width == N`; constant:
+/// `width == 1`, the constant last and zeros before it).
+fn rows<R: Real, const N: usize>(table: &[R], width: usize) -> Option<Vec<[R; N]>> {
+    if width == N {
+        Some(
+            table
+                .chunks_exact(N)
+                .map(|c| {
+                    let mut row = [R::ZERO; N];
+                    row.copy_from_slice(c);
+                    row
+                })
+                .collect(),
+        )
+    } else if width == 1 {
+        Some(
+            table
+                .iter()
+                .map(|&c| {
+                    let mut row = [R::ZERO; N];
+                    row[N - 1] = c;
+                    row
+                })
+                .collect(),
+        )
+    } else {
+        None
+    }
+}
