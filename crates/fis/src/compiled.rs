@@ -519,6 +519,25 @@ impl<R: Real> CompiledGrid<R> {
                 });
             }
         }
+        self.evaluate_grid(inputs, out, policy)
+    }
+
+    /// The single output y at `inputs`, like [`CompiledGrid::evaluate`] without the output
+    /// slice (the no-fire case follows `policy` and is not otherwise reported).
+    ///
+    /// # Errors
+    /// As [`CompiledGrid::evaluate`].
+    #[inline]
+    pub fn eval1(&self, inputs: &[R], policy: NoFirePolicy) -> Result<R> {
+        let mut y = R::ZERO;
+        self.evaluate(inputs, core::slice::from_mut(&mut y), policy)?;
+        Ok(y)
+    }
+
+    /// The grid path for layouts without a specialised kernel and for non-finite inputs
+    /// (out of line: its stack arrays stay off the kernels' path).
+    #[inline(never)]
+    fn evaluate_grid(&self, inputs: &[R], out: &mut R, policy: NoFirePolicy) -> Result<Firing> {
         let mut mu = [R::ZERO; MAX_TOTAL_ACTIVE];
         let mut off = [0usize; MAX_TOTAL_ACTIVE];
         let mut start = [0usize; MAX_GRID_INPUTS + 1];

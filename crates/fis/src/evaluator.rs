@@ -132,8 +132,13 @@ impl<R: Real> Evaluator<R> {
     /// As [`Fis::evaluate`]; [`FisError::OutputCount`] if the system has several outputs.
     #[inline]
     pub fn eval1(&self, inputs: &[R], policy: NoFirePolicy) -> Result<R> {
-        let mut y = [R::ZERO];
-        self.evaluate(inputs, &mut y, policy)?;
-        Ok(y[0])
+        match self {
+            Self::Compiled(c) => c.eval1(inputs, policy),
+            Self::General(f) => {
+                let mut y = [R::ZERO];
+                f.evaluate(inputs, &mut y, policy)?;
+                Ok(y[0])
+            }
+        }
     }
 }
