@@ -51,6 +51,97 @@ pub struct RidgeSolver {
     rhs: DVector<f64>,
     dp: DVector<f64>,
     r: Vec<f64>,
+    rec: Recursive,
+}
+
+/// State of [`RidgeSolver::solve_recursive`]: the packed lower triangle of S and three
+/// N-vectors.
+#[derive(Debug, Clone)]
+struct Recursive {
+    /// Lower triangle of S, column by column: column j holds S[j..N, j].
+    packed: Vec<f64>,
+    /// s = S a_k of the current row.
+    s: Vec<f64>,
+    /// u = s / d, the gain of the current row (S after the update times a_k).
+    u: Vec<f64>,
+    /// S a_{k+1}, accumulated during the update.
+    t: Vec<f64>,
+}
+
+impl Recursive {
+    fn new(n: usize) -> Self {
+        Self {
+            packed: vec![0.0; n * (n + 1) / 2],
+            s: vec![0.0; n],
+            u: vec![0.0; n],
+            t: vec![0.0; n],
+        }
+    }
+
+    /// S = 10⁶ I.
+    fn reset(&mut self, n: usize) {
+        self.packed.fill(0.0);
+        let mut off = 0;
+        for j in 0..n {
+            if let Some(d) = self.packed.get_mut(off) {
+                *d = 1.0 / RIDGE_LAMBDA;
+            }
+            off += n - j;
+        }
+    }
+
+    /// S ← S − s uᵀ (lower triangle) and, in the same pass, t = S a (the updated S).
+    fn update_and_multiply(&mut self, n: usize, a: &[f64]) {
+        let (s, u, t) = (&self.s[..n], &self.u[..n], &mut self.t[..n]);
+        t.fill(0.0);
+        let mut rest = &mut self.packed[..];
+        for j in 0..n {
+            let (col, tail) = core::mem::take(&mut rest).split_at_mut(n - j);
+            rest = tail;
+            let (uj, aj) = (u[j], a[j]);
+            let Some((diag, col)) = col.split_first_mut() else {
+                break;
+            };
+            *diag -= s[j] * uj;
+            let mut acc = [*diag * aj, 0.0, 0.0, 0.0];
+            let (si, ai, ti) = (&s[j + 1..], &a[j + 1..], &mut t[j + 1..]);
+            let mut cc = col.chunks_exact_mut(4);
+            let mut sc = si.chunks_exact(4);
+            let mut ac = ai.chunks_exact(4);
+            let mut tc = ti.chunks_exact_mut(4);
+            for (((c4, s4), a4), t4) in cc
+                .by_ref()
+                .zip(sc.by_ref())
+                .zip(ac.by_ref())
+                .zip(tc.by_ref())
+            {
+                let mut v = [0.0; 4];
+                for ((vl, &cl), &sl) in v.iter_mut().zip(c4.iter()).zip(s4) {
+                    *vl = cl - sl * uj;
+                }
+                c4.copy_from_slice(&v);
+                for (tl, &vl) in t4.iter_mut().zip(&v) {
+                    *tl += vl * aj;
+                }
+                for ((al, &vl), &xl) in acc.iter_mut().zip(&v).zip(a4) {
+                    *al += vl * xl;
+                }
+            }
+            let tail = cc
+                .into_remainder()
+                .iter_mut()
+                .zip(sc.remainder())
+                .zip(ac.remainder())
+                .zip(tc.into_remainder());
+            for (((c, &sv), &av), tv) in tail {
+                let v = *c - sv * uj;
+                *c = v;
+                *tv += v * aj;
+                acc[0] += v * av;
+            }
+            t[j] += (acc[0] + acc[1]) + (acc[2] + acc[3]);
+        }
+    }
 }
 
 impl RidgeSolver {
@@ -62,16 +153,23 @@ impl RidgeSolver {
             rhs: DVector::zeros(n_params),
             dp: DVector::zeros(n_params),
             r: Vec::new(),
+            rec: Recursive::new(n_params),
         }
     }
 
     /// MATLAB's own algorithm: recursive least squares over the rows of A in order, from
-    /// S = 10⁶ I and p = 0, no forgetting, each row k as MATLAB's C learner computes it:
-    /// s = S a_k, t = a_kᵀ S, S ← S − s t / (1 + a_kᵀ s), p ← p + S a_k (y_k − a_kᵀ p).
+    /// S = 10⁶ I and p = 0, no forgetting, each row k as MATLAB's learner computes it:
+    /// s = S a_k, d = 1 + a_kᵀ s, S ← S − s sᵀ / d, p ← p + S a_k (y_k − a_kᵀ p).
     /// In exact arithmetic this is the ridge problem of [`RidgeSolver::solve`]; in floating
     /// point its rounding error is about 10⁻¹⁰ relative, which on problems with a symmetric
-    /// saddle (sinc) decides where training goes once the step size has grown. Costs 3·m·N²
-    /// flops against m·N²/2; allocates nothing after the first call.
+    /// saddle (sinc) decides where training goes once the step size has grown.
+    ///
+    /// Implementation (same recursion, fewer operations): S is symmetric, so only its lower
+    /// triangle is kept (packed, column by column); the updated S a_k is s/d (no second
+    /// product with S); the rank-1 update of row k and the product S a_{k+1} of the next row
+    /// are one pass over the triangle; the last row's update of S is skipped (only p is
+    /// returned). Cost per row: N²/2 stored entries, 6 flops each (3·m·N² flops per epoch);
+    /// allocates nothing.
     ///
     /// # Errors
     /// [`AnfisError::DataShape`] if the slice lengths disagree; [`AnfisError::LeastSquares`]
@@ -85,46 +183,28 @@ impl RidgeSolver {
                 targets: m,
             });
         }
-        let mut s = self.g.take().unwrap_or_else(|| DMatrix::zeros(n, n));
-        s.fill(0.0);
-        for j in 0..n {
-            s[(j, j)] = 1.0 / RIDGE_LAMBDA;
-        }
+        let rec = &mut self.rec;
+        rec.reset(n);
         p.fill(0.0);
-        let (sa, ta) = (self.rhs.as_mut_slice(), self.dp.as_mut_slice());
-        for (row, &yk) in a.chunks_exact(n).zip(y) {
-            let sm = s.as_mut_slice(); // column-major: S[(i, j)] = sm[j n + i]
-            sa.fill(0.0);
-            for (j, &aj) in row.iter().enumerate() {
-                let col = &sm[j * n..(j + 1) * n];
-                for (v, &sij) in sa.iter_mut().zip(col) {
-                    *v += sij * aj;
-                }
-            }
-            // t = aᵀS equals s = S a bit for bit: S stays exactly symmetric (it starts
-            // diagonal and every update subtracts s_i t_j / d with t = s), and both sums run
-            // over the same products in the same order.
-            ta.copy_from_slice(sa);
-            let denom = 1.0 + dot(row, sa);
-            for (j, &tj) in ta.iter().enumerate() {
-                let col = &mut sm[j * n..(j + 1) * n];
-                for (sij, &si) in col.iter_mut().zip(sa.iter()) {
-                    *sij -= si * tj / denom;
-                }
-            }
-            let err = yk - dot(row, p);
-            sa.fill(0.0);
-            for (j, &aj) in row.iter().enumerate() {
-                let col = &sm[j * n..(j + 1) * n];
-                for (v, &sij) in sa.iter_mut().zip(col) {
-                    *v += sij * aj;
-                }
-            }
-            for (pj, &v) in p.iter_mut().zip(sa.iter()) {
-                *pj += v * err;
+        let mut rows = a.chunks_exact(n).zip(y).peekable();
+        if let Some((row, _)) = rows.peek() {
+            // S₀ a₀ with S₀ = 10⁶ I (exactly what the product gives).
+            for (si, &ai) in rec.s.iter_mut().zip(row.iter()) {
+                *si = ai / RIDGE_LAMBDA;
             }
         }
-        self.g = Some(s);
+        while let Some((row, &yk)) = rows.next() {
+            let denom = 1.0 + dot(row, &rec.s);
+            let err = yk - dot(row, p);
+            for ((ui, &si), pi) in rec.u.iter_mut().zip(&rec.s).zip(p.iter_mut()) {
+                *ui = si / denom;
+                *pi += *ui * err;
+            }
+            if let Some((next, _)) = rows.peek() {
+                rec.update_and_multiply(n, next);
+                core::mem::swap(&mut rec.s, &mut rec.t);
+            }
+        }
         if p.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {
@@ -366,6 +446,63 @@ pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The row-by-row recursion as MATLAB's learner writes it (full S, S a twice per row).
+    fn recursive_reference(a: &[f64], y: &[f64], n: usize) -> Vec<f64> {
+        let mut s = vec![0.0; n * n];
+        for j in 0..n {
+            s[j * n + j] = 1.0 / RIDGE_LAMBDA;
+        }
+        let mut p = vec![0.0; n];
+        let mul = |s: &[f64], row: &[f64]| -> Vec<f64> {
+            (0..n)
+                .map(|i| (0..n).map(|j| s[i * n + j] * row[j]).sum())
+                .collect()
+        };
+        for (row, &yk) in a.chunks_exact(n).zip(y) {
+            let sa = mul(&s, row);
+            let denom = 1.0 + dot(row, &sa);
+            for i in 0..n {
+                for j in 0..n {
+                    s[i * n + j] -= sa[i] * sa[j] / denom;
+                }
+            }
+            let err = yk - dot(row, &p);
+            for (pj, v) in p.iter_mut().zip(mul(&s, row)) {
+                *pj += v * err;
+            }
+        }
+        p
+    }
+
+    #[test]
+    fn packed_recursion_equals_the_reference_recursion() {
+        let mut state = 987654321u64;
+        let mut rnd = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for (m, n) in [(1, 1), (3, 5), (40, 7), (121, 48), (200, 13)] {
+            let a: Vec<f64> = (0..m * n).map(|_| 2.0 * rnd() - 1.0).collect();
+            let y: Vec<f64> = (0..m).map(|_| rnd()).collect();
+            let mut p = vec![0.0; n];
+            let mut solver = RidgeSolver::new(n);
+            // Twice: the state is reset between calls.
+            for _ in 0..2 {
+                solver.solve_recursive(&a, &y, &mut p).unwrap();
+                let reference = recursive_reference(&a, &y, n);
+                let scale = reference.iter().fold(1.0f64, |acc, v| acc.max(v.abs()));
+                for (got, want) in p.iter().zip(&reference) {
+                    assert!(
+                        (got - want).abs() <= 1e-9 * scale,
+                        "m {m} n {n}: {got} vs {want}"
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn kronecker_gram_equals_the_dense_one() {
