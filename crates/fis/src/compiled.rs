@@ -86,12 +86,22 @@ enum Active<R> {
     Bell2 { a: Vec<R>, c: Vec<R> },
 }
 
+/// Whether `gbellmf` raises to `b` by repeated multiplication (an integer in 0..=16).
+fn small_integer<R: Real>(b: R) -> bool {
+    let bf = b.to_f64();
+    (0.0..=16.0).contains(&bf) && (bf as u32) as f64 - bf == 0.0
+}
+
 /// An MF of a dense input.
 #[derive(Debug, Clone)]
 enum DenseMf<R> {
     /// gbellmf with b = 2 (grid-initialised ANFIS maps): 1 / (1 + (((x−c)/a)²)²), the very
     /// operations `gbellmf` performs for b = 2.
     Bell2 { a: R, c: R },
+    /// gbellmf with any other b > 0 (trained maps): 1 / (1 + exp(b · ln(((x−c)/a)²))),
+    /// t^b as exp(b ln t) instead of `powf` (a few ulps apart; t = 0 gives exp(−∞) = 0 and
+    /// μ = 1 exactly as `powf` does).
+    BellExp { a: R, b: R, c: R },
     /// Any other MF.
     Any(MembershipFn<R>),
 }
@@ -100,6 +110,10 @@ impl<R: Real> DenseMf<R> {
     fn new(mf: &MembershipFn<R>) -> Self {
         match *mf {
             MembershipFn::Gbellmf([a, b, c]) if b == R::from_f64(2.0) => Self::Bell2 { a, c },
+            // Small integer b: `gbellmf` multiplies (no transcendental); keep it.
+            MembershipFn::Gbellmf([a, b, c]) if b > R::ZERO && !small_integer(b) => {
+                Self::BellExp { a, b, c }
+            }
             _ => Self::Any(mf.clone()),
         }
     }
@@ -111,6 +125,10 @@ impl<R: Real> DenseMf<R> {
                 let u = (x - *c) / *a;
                 let t = u * u;
                 R::ONE / (R::ONE + t * t)
+            }
+            Self::BellExp { a, b, c } => {
+                let u = (x - *c) / *a;
+                R::ONE / (R::ONE + (*b * (u * u).ln()).exp())
             }
             Self::Any(mf) => mf.eval(x),
         }
@@ -138,7 +156,7 @@ impl<R: Real> GridInput<R> {
             .iter()
             .map(|d| match d {
                 DenseMf::Bell2 { a, c } => Some((*a, *c)),
-                DenseMf::Any(_) => None,
+                DenseMf::BellExp { .. } | DenseMf::Any(_) => None,
             })
             .collect();
         match bell {
