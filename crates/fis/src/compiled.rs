@@ -10,7 +10,8 @@
 //! sums run in the same order as in [`Fis::evaluate`], so both paths give bit-identical
 //! results, except on the specialised kernels of `kernel.rs` (one or two trimf inputs, the
 //! paper's low-cost and structured maps): they multiply by reciprocals precomputed at compile
-//! time instead of dividing, and differ from [`Fis::evaluate`] by a few ulps.
+//! time instead of dividing, and differ from [`Fis::evaluate`] by a few ulps; and gbellmf with a
+//! non-integer b (the trained accurate maps), raised as exp(b ln t) instead of `powf`.
 
 use alloc::vec;
 use alloc::vec::Vec;
@@ -361,9 +362,11 @@ impl<R: Real> GridInput<R> {
 /// compile time, so one evaluation performs a single division (Σ w z / Σ w). Its results
 /// differ from MATLAB's divisions in [`Fis::evaluate`] (the reference) by a few ulps (the
 /// conformance sets agree within 1e-12 relative in f64); segments with degenerate pieces
-/// (shoulder end points, point MFs) use the full `trimf` and stay exact. Every other layout
-/// is bit-identical to [`Fis::evaluate`] when the rules are in grid order (last input
-/// varying fastest).
+/// (shoulder end points, point MFs) use the full `trimf` and stay exact. A gbellmf with a
+/// non-integer b > 0 computes t^b as exp(b · ln t), once per MF (a transcendental pair instead
+/// of `powf`, which the software `libm` computes several times slower; a few ulps apart).
+/// Every other layout is bit-identical to [`Fis::evaluate`] when the rules are in grid order
+/// (last input varying fastest).
 #[derive(Debug, Clone)]
 pub struct CompiledGrid<R> {
     inputs: Vec<GridInput<R>>,
