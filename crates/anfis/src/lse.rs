@@ -90,7 +90,56 @@ impl Recursive {
         }
     }
 
+    /// The recursion over the rows of A, on the widest vector unit the CPU has: the same
+    /// code compiled twice (Rust never fuses or reorders floating-point operations, so both
+    /// builds give the same bits).
+    fn run(&mut self, n: usize, a: &[f64], y: &[f64], p: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU supports AVX (checked just above).
+            unsafe { self.run_avx(n, a, y, p) };
+            return;
+        }
+        self.run_portable(n, a, y, p);
+    }
+
+    /// [`Recursive::run_portable`] compiled for AVX (256-bit vectors, no FMA).
+    ///
+    /// # Safety
+    /// The CPU must support AVX.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn run_avx(&mut self, n: usize, a: &[f64], y: &[f64], p: &mut [f64]) {
+        self.run_portable(n, a, y, p);
+    }
+
+    #[inline(always)]
+    fn run_portable(&mut self, n: usize, a: &[f64], y: &[f64], p: &mut [f64]) {
+        self.reset(n);
+        p.fill(0.0);
+        let mut rows = a.chunks_exact(n).zip(y).peekable();
+        if let Some((row, _)) = rows.peek() {
+            // S₀ a₀ with S₀ = 10⁶ I (exactly what the product gives).
+            for (si, &ai) in self.s.iter_mut().zip(row.iter()) {
+                *si = ai / RIDGE_LAMBDA;
+            }
+        }
+        while let Some((row, &yk)) = rows.next() {
+            let denom = 1.0 + dot(row, &self.s);
+            let err = yk - dot(row, p);
+            for ((ui, &si), pi) in self.u.iter_mut().zip(&self.s).zip(p.iter_mut()) {
+                *ui = si / denom;
+                *pi += *ui * err;
+            }
+            if let Some((next, _)) = rows.peek() {
+                self.update_and_multiply(n, next);
+                core::mem::swap(&mut self.s, &mut self.t);
+            }
+        }
+    }
+
     /// S ← S − s uᵀ (lower triangle) and, in the same pass, t = S a (the updated S).
+    #[inline(always)]
     fn update_and_multiply(&mut self, n: usize, a: &[f64]) {
         let (s, u, t) = (&self.s[..n], &self.u[..n], &mut self.t[..n]);
         t.fill(0.0);
@@ -183,28 +232,7 @@ impl RidgeSolver {
                 targets: m,
             });
         }
-        let rec = &mut self.rec;
-        rec.reset(n);
-        p.fill(0.0);
-        let mut rows = a.chunks_exact(n).zip(y).peekable();
-        if let Some((row, _)) = rows.peek() {
-            // S₀ a₀ with S₀ = 10⁶ I (exactly what the product gives).
-            for (si, &ai) in rec.s.iter_mut().zip(row.iter()) {
-                *si = ai / RIDGE_LAMBDA;
-            }
-        }
-        while let Some((row, &yk)) = rows.next() {
-            let denom = 1.0 + dot(row, &rec.s);
-            let err = yk - dot(row, p);
-            for ((ui, &si), pi) in rec.u.iter_mut().zip(&rec.s).zip(p.iter_mut()) {
-                *ui = si / denom;
-                *pi += *ui * err;
-            }
-            if let Some((next, _)) = rows.peek() {
-                rec.update_and_multiply(n, next);
-                core::mem::swap(&mut rec.s, &mut rec.t);
-            }
-        }
+        self.rec.run(n, a, y, p);
         if p.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {
