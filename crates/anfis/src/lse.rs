@@ -9,14 +9,22 @@ use crate::error::{AnfisError, Result};
 pub const RIDGE_LAMBDA: f64 = 1e-6;
 
 /// How the consequent least-squares problem of each hybrid epoch is solved.
+///
+/// Both solve MATLAB's ridge problem min ‖A p − y‖² + 10⁻⁶ ‖p‖² (spec §4, step 1); they
+/// differ only in rounding (≈ 10⁻¹⁰ relative), which matters on problems with a symmetric
+/// saddle such as Jang's sinc (crate README, "sinc and the symmetric saddle").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Lse {
     /// [`RidgeSolver::solve`]: Cholesky of AᵀA + λI with one refinement step; accurate to
-    /// rounding, fast, no allocation.
-    #[default]
+    /// rounding, the fastest (about half the epoch time of `Recursive` on Mackey–Glass),
+    /// no allocation. On sinc the exact solve keeps training on the symmetric saddle path
+    /// and the best training RMSE within 250 epochs is 0.0437, outside MATLAB's band.
     Ridge,
-    /// [`RidgeSolver::solve_recursive`]: MATLAB's recursive least squares row by row, with
-    /// its rounding behaviour (slower: 3·m·N² flops per epoch).
+    /// Default. [`RidgeSolver::solve_recursive`]: MATLAB's own recursive least squares, row
+    /// by row from S = 10⁶ I, with MATLAB's rounding behaviour: on sinc it breaks the
+    /// symmetry as MATLAB does (best RMSE 0.0114 within 250 epochs, MATLAB 0.0108); costs
+    /// 3·m·N² flops per epoch.
+    #[default]
     Recursive,
 }
 

@@ -32,7 +32,7 @@ pub enum Method {
 /// | `increase_rate` | 1.1 | – | step-size factor after steady decrease (> 1) |
 /// | `method` | hybrid | – | [`Method`] |
 /// | `editor_mode` | false | – | the ANFIS Editor's repeated two-epoch runs (see [`train`]) |
-/// | `lse` | ridge | – | how the consequents are solved ([`Lse`]) |
+/// | `lse` | recursive | – | how the consequents are solved ([`Lse`]; MATLAB's recursive LSE) |
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AnfisOptions {
     /// Maximum number of epochs.
@@ -63,7 +63,7 @@ impl Default for AnfisOptions {
             increase_rate: 1.1,
             method: Method::Hybrid,
             editor_mode: false,
-            lse: Lse::Ridge,
+            lse: Lse::Recursive,
         }
     }
 }

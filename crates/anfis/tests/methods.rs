@@ -27,13 +27,13 @@ fn backprop_learns_premises_and_consequents() {
 }
 
 #[test]
-fn recursive_lse_follows_the_mackey_glass_reference() {
+fn ridge_lse_follows_the_mackey_glass_reference() {
     let trn = data(MG_TRN, "mg_train.csv");
     let chk = data(MG_CHK, "mg_check.csv");
     let init = genfis_grid(&trn, &[2], MfType::Gbellmf, OutputType::Linear).unwrap();
     let opts = AnfisOptions {
         epochs: 20,
-        lse: Lse::Recursive,
+        lse: Lse::Ridge,
         ..AnfisOptions::default()
     };
     let t = train(&init, &trn, Some(&chk), &opts, &mut ()).unwrap();

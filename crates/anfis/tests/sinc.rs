@@ -23,32 +23,45 @@ fn sinc_defaults_match_reference_curve_and_step_rule() {
     assert!((h[9].step_size - 0.0121).abs() < 1e-15);
     let reference = curve(SINC_CURVE);
     assert_curve(h, &reference, 20, 1e-7);
-    // The exact ridge solve follows the reference much longer than required.
-    assert_curve(h, &reference, 130, 1e-9);
 }
 
-/// The 250-epoch band needs MATLAB's own recursive LSE: see the crate README ("sinc and
-/// the symmetric saddle"). With the exact ridge solve the run stays on the symmetric saddle
-/// for longer and ends near 0.044 (asserted below, so a change is noticed).
+/// The exact ridge solve follows the reference curve much longer than required.
+#[test]
+fn sinc_ridge_follows_reference_curve_for_130_epochs() {
+    let d = data(SINC, "sinc_train.csv");
+    let init = genfis_grid(&d, &[4], MfType::Gbellmf, OutputType::Linear).unwrap();
+    let opts = AnfisOptions {
+        epochs: 130,
+        lse: Lse::Ridge,
+        ..AnfisOptions::default()
+    };
+    let t = train(&init, &d, None, &opts, &mut ()).unwrap();
+    assert_curve(&t.history, &curve(SINC_CURVE), 130, 1e-9);
+}
+
+/// The 250-epoch band, with defaults: it needs MATLAB's own recursive LSE (the default), see
+/// the crate README ("sinc and the symmetric saddle"). With the exact ridge solve the run
+/// stays on the symmetric saddle for longer and ends near 0.044 (asserted below, so a change
+/// is noticed).
 #[test]
 fn sinc_best_within_250_epochs() {
     let d = data(SINC, "sinc_train.csv");
     let init = genfis_grid(&d, &[4], MfType::Gbellmf, OutputType::Linear).unwrap();
-    let recursive = AnfisOptions {
+    let defaults = AnfisOptions {
         epochs: 250,
-        lse: Lse::Recursive,
         ..AnfisOptions::default()
     };
-    let t = train(&init, &d, None, &recursive, &mut ()).unwrap();
+    assert_eq!(defaults.lse, Lse::Recursive);
+    let t = train(&init, &d, None, &defaults, &mut ()).unwrap();
     assert_curve(&t.history, &curve(SINC_CURVE), 20, 1e-7);
     let (epoch, best) = t.best_trn;
-    eprintln!("sinc, recursive LSE: best trn {best} at epoch {epoch}");
+    eprintln!("sinc, defaults (recursive LSE): best trn {best} at epoch {epoch}");
     assert!((0.0105..=0.0115).contains(&best), "best {best} at {epoch}");
     assert!((t.history[epoch - 1].trn_rmse - best).abs() < 1e-18);
 
     let ridge = AnfisOptions {
         lse: Lse::Ridge,
-        ..recursive
+        ..defaults
     };
     let t = train(&init, &d, None, &ridge, &mut ()).unwrap();
     eprintln!("sinc, ridge LSE: best trn {:?}", t.best_trn);
