@@ -6,9 +6,10 @@
 //! `--check-out` the checking-best, `--history` the learning curve
 //! `epoch,trn_rmse,chk_rmse,step_size`. Files are written atomically (a temporary file in the
 //! same directory, then a rename). A progress bar is drawn on stderr when it is a terminal;
-//! `--quiet` prints nothing but errors; otherwise a summary goes to stdout. `--lse recursive`
-//! solves the consequents with MATLAB's recursive least squares instead of the (default)
-//! ridge solve; see the fuzzymap-anfis README for when that matters.
+//! `--quiet` prints nothing but errors; otherwise a summary goes to stdout. The consequents
+//! are solved by MATLAB's recursive least squares (default: it reproduces MATLAB's training
+//! on symmetric problems such as sinc); `--lse ridge` uses the exact ridge solve instead
+//! (same problem, about half the epoch time); see the fuzzymap-anfis README.
 
 use core::fmt::Write as _;
 use std::io::IsTerminal;
@@ -57,9 +58,10 @@ pub(crate) enum MethodArg {
 /// Consequent least-squares solver.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub(crate) enum LseArg {
-    /// Ridge problem by Cholesky and refinement (fast, accurate to rounding).
+    /// Ridge problem by Cholesky and refinement (exact to rounding, the faster one).
     Ridge,
-    /// MATLAB's recursive least squares, row by row (MATLAB's rounding behaviour).
+    /// MATLAB's recursive least squares, row by row (default: MATLAB's rounding behaviour,
+    /// which decides where training goes on symmetric problems such as sinc).
     Recursive,
 }
 
@@ -110,8 +112,8 @@ pub(crate) struct Args {
     /// ANFIS Editor mode: each epoch is a separate two-epoch run, step size held.
     #[arg(long)]
     editor: bool,
-    /// Consequent solver.
-    #[arg(long, value_enum, default_value_t = LseArg::Ridge)]
+    /// Consequent solver: MATLAB's recursive LSE (default) or the exact ridge solve.
+    #[arg(long, value_enum, default_value_t = LseArg::Recursive)]
     lse: LseArg,
     /// Where to write the training-best system.
     #[arg(long, value_name = "MODEL.fis")]
