@@ -651,3 +651,30 @@ impl<R: Real> CompiledGrid<R> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mf::gbellmf;
+
+    #[test]
+    fn bell_exp_is_gbellmf_within_ulps_and_exact_at_the_centre() {
+        let (a, b, c) = (0.7f64, 2.37, 0.2);
+        let mf = DenseMf::new(&MembershipFn::Gbellmf([a, b, c]));
+        assert!(matches!(mf, DenseMf::BellExp { .. }));
+        assert_eq!(mf.eval(c).to_bits(), 1.0f64.to_bits());
+        for k in -200..=200 {
+            let x = f64::from(k) * 0.05;
+            let (got, want) = (mf.eval(x), gbellmf(x, a, b, c));
+            assert!(
+                (got - want).abs() <= 1e-14 * want,
+                "x = {x}: {got} vs {want}"
+            );
+        }
+        // Small integer b keeps `gbellmf`'s multiplications; b = 2 its own loop.
+        let three = DenseMf::new(&MembershipFn::Gbellmf([a, 3.0, c]));
+        assert!(matches!(three, DenseMf::Any(_)));
+        let two = DenseMf::new(&MembershipFn::Gbellmf([a, 2.0, c]));
+        assert!(matches!(two, DenseMf::Bell2 { .. }));
+    }
+}

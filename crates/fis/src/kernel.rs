@@ -319,3 +319,93 @@ fn rows<R: Real, const N: usize>(table: &[R], width: usize) -> Option<Vec<[R; N]
         None
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec(mf: usize, rising: bool, degenerate: bool) -> PieceSpec {
+        PieceSpec {
+            mf,
+            off: mf,
+            rising,
+            degenerate,
+        }
+    }
+
+    /// Two MFs [0 1 2], [1 2 2] (a right shoulder): vertices 0, 1, 2; segments (−∞, 0),
+    /// [0, 1), [1, 2), [2, ∞) where the last holds the shoulder's end point only.
+    fn line() -> Line<f64, 2> {
+        let abc = alloc::vec![[0.0, 1.0, 2.0], [1.0, 2.0, 2.0]];
+        let segments = alloc::vec![
+            alloc::vec![],
+            alloc::vec![spec(0, true, false)],
+            alloc::vec![spec(0, false, false), spec(1, true, false)],
+            alloc::vec![spec(1, false, true)],
+        ];
+        Line::new(alloc::vec![0.0, 1.0, 2.0], abc, &segments).unwrap()
+    }
+
+    #[test]
+    fn degrees_match_trimf_on_every_segment() {
+        let l = line();
+        for k in -40..=40 {
+            let x = f64::from(k) * 0.0625;
+            let (mu, off) = l.degrees(x);
+            let want = [trimf(x, 0.0, 1.0, 2.0), trimf(x, 1.0, 2.0, 2.0)];
+            // Slots hold the segment's active MFs in order; sum over MFs per offset.
+            let mut got = [0.0; 2];
+            for (m, o) in mu.iter().zip(off) {
+                got[o] += m;
+            }
+            for (g, w) in got.iter().zip(want) {
+                assert!((g - w).abs() <= 1e-15, "x = {x}: {got:?} vs {want:?}");
+            }
+        }
+        // The shoulder's end point is exact (the `exact` segment): 1, and 0 beyond it.
+        assert_eq!(l.degrees(2.0).0[0].to_bits(), 1.0f64.to_bits());
+        assert!(l.degrees(2.5).0.iter().all(|m| m.to_bits() == 0));
+    }
+
+    #[test]
+    fn more_pieces_than_slots_or_vertices_mismatch_do_not_build() {
+        let abc = alloc::vec![[0.0, 1.0, 2.0]; 3];
+        let three = alloc::vec![
+            spec(0, true, false),
+            spec(1, true, false),
+            spec(2, true, false)
+        ];
+        let segments = alloc::vec![alloc::vec![], three];
+        assert!(Line::<f64, 2>::new(alloc::vec![0.0], abc.clone(), &segments).is_none());
+        assert!(Line::<f64, 3>::new(alloc::vec![0.0], abc.clone(), &segments).is_some());
+        assert!(Line::<f64, 3>::new(alloc::vec![0.0, 1.0], abc, &segments).is_none());
+    }
+
+    #[test]
+    fn a_subnormal_edge_width_takes_the_exact_trimf() {
+        // b − a subnormal: 1/(b − a) overflows, so the segment is evaluated by `trimf`.
+        let b = 1e-310;
+        let abc = alloc::vec![[0.0, b, 1.0]];
+        let segments = alloc::vec![
+            alloc::vec![],
+            alloc::vec![spec(0, true, false)],
+            alloc::vec![spec(0, false, false)],
+            alloc::vec![],
+        ];
+        let l = Line::<f64, 2>::new(alloc::vec![0.0, b, 1.0], abc, &segments).unwrap();
+        let x = 0.5e-310;
+        assert_eq!(l.degrees(x).0[0].to_bits(), trimf(x, 0.0, b, 1.0).to_bits());
+    }
+
+    #[test]
+    fn constant_rows_put_the_constant_last() {
+        let r = rows::<f64, 3>(&[1.0, 2.0], 1).unwrap();
+        let bits =
+            |r: &[[f64; 3]]| -> Vec<u64> { r.iter().flatten().map(|v| v.to_bits()).collect() };
+        assert_eq!(bits(&r), bits(&[[0.0, 0.0, 1.0], [0.0, 0.0, 2.0]]));
+        let r = rows::<f64, 2>(&[1.0, 2.0, 3.0, 4.0], 2).unwrap();
+        let flat: Vec<u64> = r.iter().flatten().map(|v| v.to_bits()).collect();
+        assert_eq!(flat, [1.0f64, 2.0, 3.0, 4.0].map(f64::to_bits));
+        assert!(rows::<f64, 3>(&[1.0, 2.0], 2).is_none());
+    }
+}
