@@ -122,10 +122,17 @@ impl<R: Real, const K: usize> Line<R, K> {
     /// support).
     #[inline(always)]
     fn degrees(&self, x: R) -> ([R; K], [usize; K]) {
+        let (mu, off, _) = self.degrees_at(x);
+        (mu, off)
+    }
+
+    /// As [`Line::degrees`], with the segment index.
+    #[inline(always)]
+    fn degrees_at(&self, x: R) -> ([R; K], [usize; K], usize) {
         // Few vertices: a branch-free count beats a binary search's mispredictions.
         let j: usize = self.breaks.iter().map(|b| usize::from(*b <= x)).sum();
         let Some(seg) = self.segs.get(j) else {
-            return ([R::ZERO; K], [0; K]);
+            return ([R::ZERO; K], [0; K], j);
         };
         let mut mu = [R::ZERO; K];
         if seg.exact {
@@ -139,7 +146,7 @@ impl<R: Real, const K: usize> Line<R, K> {
                 *m = (x - p) * k;
             }
         }
-        (mu, seg.off)
+        (mu, seg.off, j)
     }
 }
 
@@ -147,18 +154,38 @@ impl<R: Real, const K: usize> Line<R, K> {
 #[derive(Debug, Clone)]
 pub(crate) struct One<R, const K: usize> {
     line: Line<R, K>,
-    /// Per MF `[p, r]`: z = p·x + r (linear) or r (constant).
-    z: Vec<[R; 2]>,
+    /// Per segment and slot `[p, r]` of the slot's MF: z = p·x + r (linear) or r
+    /// (constant); zeros in padding slots.
+    z: Vec<[[R; 2]; K]>,
     linear: bool,
+}
+
+impl<R: Real, const K: usize> One<R, K> {
+    fn new(line: Line<R, K>, rows: &[[R; 2]], linear: bool) -> Self {
+        let z = line
+            .segs
+            .iter()
+            .map(|seg| {
+                let mut zs = [[R::ZERO; 2]; K];
+                for (slot, &mf) in zs.iter_mut().zip(&seg.mf) {
+                    if let Some(row) = rows.get(usize::from(mf)) {
+                        *slot = *row;
+                    }
+                }
+                zs
+            })
+            .collect();
+        Self { line, z, linear }
+    }
 }
 
 impl<R: Real, const K: usize> One<R, K> {
     #[inline(always)]
     fn sums(&self, x: R) -> (R, R) {
-        let (mu, off) = self.line.degrees(x);
+        let (mu, _, j) = self.line.degrees_at(x);
+        let zs = self.z.get(j).copied().unwrap_or([[R::ZERO; 2]; K]);
         let (mut num, mut den) = (R::ZERO, R::ZERO);
-        for (&w, &o) in mu.iter().zip(&off) {
-            let [p, r] = self.z.get(o).copied().unwrap_or([R::ZERO; 2]);
+        for (&w, &[p, r]) in mu.iter().zip(&zs) {
             let z = if self.linear { p * x + r } else { r };
             den += w;
             num += w * z;
@@ -253,9 +280,9 @@ impl<R: Real> Kernel<R> {
         let linear = width == 2;
         let z = rows::<R, 2>(table, width)?;
         Some(match line {
-            AnyLine::K2(line) => Self::One2(One { line, z, linear }),
-            AnyLine::K3(line) => Self::One3(One { line, z, linear }),
-            AnyLine::K4(line) => Self::One4(One { line, z, linear }),
+            AnyLine::K2(line) => Self::One2(One::new(line, &z, linear)),
+            AnyLine::K3(line) => Self::One3(One::new(line, &z, linear)),
+            AnyLine::K4(line) => Self::One4(One::new(line, &z, linear)),
         })
     }
 
