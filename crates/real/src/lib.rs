@@ -101,7 +101,16 @@ macro_rules! impl_real {
             }
             #[inline]
             fn sqrt(self) -> Self {
-                $sqrt(self)
+                // IEEE 754 square root is correctly rounded, so the inlined hardware
+                // instruction of `std` and `libm`'s function give the same bits.
+                #[cfg(feature = "std")]
+                {
+                    <$t>::sqrt(self)
+                }
+                #[cfg(not(feature = "std"))]
+                {
+                    $sqrt(self)
+                }
             }
             #[inline]
             fn sin(self) -> Self {
@@ -173,5 +182,7 @@ mod tests {
         assert!((Real::atan2(x, -0.3) - x.atan2(-0.3)).abs() < 1e-15);
         assert!((Real::powf(x, 2.5) - x.powf(2.5)).abs() < 1e-15);
         assert!((Real::min(1.0_f64, 2.0) - 1.0).abs() < 1e-300);
+        assert_eq!(Real::sqrt(2.0_f64).to_bits(), libm::sqrt(2.0).to_bits());
+        assert_eq!(Real::sqrt(2.0_f32).to_bits(), libm::sqrtf(2.0).to_bits());
     }
 }
