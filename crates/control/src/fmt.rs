@@ -5,10 +5,8 @@ use fuzzymap_fis::{Evaluator, NoFirePolicy};
 use fuzzymap_real::Real;
 
 use crate::error::{ControlError, Result};
-use crate::posture::Posture;
-use crate::types::{
-    check_inputs, check_torque, Controller, Gains, JointState, TaskReference, TrackingError,
-};
+use crate::posture::Tracking;
+use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 
 /// Element names of the Jᵀ maps, in [`FmtMaps::jt`] order.
 pub(crate) const JT_NAMES: [&str; 4] = ["jt11", "jt12", "jt21", "jt22"];
@@ -164,11 +162,7 @@ impl<R: Real> Controller<R> for PdFmt<R> {
         state: &JointState<R>,
         reference: &TaskReference<R>,
     ) -> Result<Vec2<R>> {
-        check_inputs(t, state, reference)?;
-        let posture = Posture::new(self.arm.params(), state.q);
-        let p = posture.position();
-        let pd = posture.jacobian_at(p).mul_vec(state.qd);
-        let e = TrackingError::new(reference, p, pd);
+        let Tracking { p, e, .. } = Tracking::new(self.arm.params(), t, state, reference)?;
         let Gains { kp, kd } = self.gains;
         let sigma = e.sigma(kp);
         let u = [kd * sigma[0], kd * sigma[1]];

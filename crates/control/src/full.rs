@@ -1,13 +1,11 @@
 //! The complete model-based law (Slotine–Li in operational space), spec/experiment.md "full".
 
-use fuzzymap_arm::{Arm, Vec2, SINGULARITY_TOLERANCE};
+use fuzzymap_arm::{Arm, Vec2};
 use fuzzymap_real::Real;
 
 use crate::error::Result;
-use crate::posture::{adj_solve, inverse_det, mul_transpose, Posture};
-use crate::types::{
-    check_inputs, check_torque, Controller, Gains, JointState, TaskReference, TrackingError,
-};
+use crate::posture::{adj_solve, det_tolerance, inverse_det, mul_transpose, Tracking};
+use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 
 /// The complete Slotine–Li law in operational space (an extra reference beyond the paper):
 ///
@@ -39,8 +37,7 @@ impl<R: Real> FullModel<R> {
     /// [`crate::ControlError::InvalidGain`].
     pub fn new(arm: Arm<R>, gains: Gains<R>) -> Result<Self> {
         gains.validate()?;
-        let p = arm.params();
-        let det_tol = R::from_f64(SINGULARITY_TOLERANCE) * p.l1 * p.l2;
+        let det_tol = det_tolerance(arm.params());
         Ok(FullModel {
             arm,
             gains,
@@ -56,12 +53,8 @@ impl<R: Real> Controller<R> for FullModel<R> {
         state: &JointState<R>,
         reference: &TaskReference<R>,
     ) -> Result<Vec2<R>> {
-        check_inputs(t, state, reference)?;
+        let Tracking { posture, j, e, .. } = Tracking::new(self.arm.params(), t, state, reference)?;
         let (q, qd) = (state.q, state.qd);
-        let posture = Posture::new(self.arm.params(), q);
-        let p = posture.position();
-        let j = posture.jacobian_at(p);
-        let e = TrackingError::new(reference, p, j.mul_vec(qd));
         let Gains { kp, kd } = self.gains;
         let sigma = e.sigma(kp);
         let accel = e.accel_ref(reference, kp);

@@ -1,10 +1,10 @@
 //! PD+MBT (paper Eq. 10): τ = Jᵀ kd σ + B J⁻¹ p̈_r, in a careful and in the paper's form.
 
-use fuzzymap_arm::{Arm, Vec2, SINGULARITY_TOLERANCE};
+use fuzzymap_arm::{Arm, Vec2};
 use fuzzymap_real::Real;
 
 use crate::error::Result;
-use crate::posture::{adj_solve, inverse_det, mul_transpose, Posture};
+use crate::posture::{adj_solve, det_tolerance, inverse_det, mul_transpose, Tracking};
 use crate::types::{
     check_inputs, check_torque, Controller, Gains, JointState, TaskReference, TrackingError,
 };
@@ -19,7 +19,7 @@ use crate::types::{
 ///
 /// # Errors (per step)
 /// [`crate::ControlError::Arm`] with [`fuzzymap_arm::ArmError::Singular`] carrying det J, m²,
-/// when |det J| ≤ [`SINGULARITY_TOLERANCE`] · l1 l2; non-finite inputs.
+/// when |det J| ≤ [`fuzzymap_arm::SINGULARITY_TOLERANCE`] · l1 l2; non-finite inputs.
 ///
 /// # Example
 /// ```
@@ -50,8 +50,7 @@ impl<R: Real> PdMbt<R> {
     /// [`crate::ControlError::InvalidGain`].
     pub fn new(arm: Arm<R>, gains: Gains<R>) -> Result<Self> {
         gains.validate()?;
-        let p = arm.params();
-        let det_tol = R::from_f64(SINGULARITY_TOLERANCE) * p.l1 * p.l2;
+        let det_tol = det_tolerance(arm.params());
         Ok(PdMbt {
             arm,
             gains,
@@ -67,11 +66,7 @@ impl<R: Real> Controller<R> for PdMbt<R> {
         state: &JointState<R>,
         reference: &TaskReference<R>,
     ) -> Result<Vec2<R>> {
-        check_inputs(t, state, reference)?;
-        let posture = Posture::new(self.arm.params(), state.q);
-        let p = posture.position();
-        let j = posture.jacobian_at(p);
-        let e = TrackingError::new(reference, p, j.mul_vec(state.qd));
+        let Tracking { posture, j, e, .. } = Tracking::new(self.arm.params(), t, state, reference)?;
         let Gains { kp, kd } = self.gains;
         let sigma = e.sigma(kp);
         let accel = e.accel_ref(reference, kp);

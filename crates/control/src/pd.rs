@@ -4,10 +4,8 @@ use fuzzymap_arm::{Arm, Vec2};
 use fuzzymap_real::Real;
 
 use crate::error::Result;
-use crate::posture::{mul_transpose, Posture};
-use crate::types::{
-    check_inputs, check_torque, Controller, Gains, JointState, TaskReference, TrackingError,
-};
+use crate::posture::{mul_transpose, Tracking};
+use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 
 /// PD in operational space: τ = Jᵀ (kp p̃ + kd p̃̇), with p̃ = p_d − p and p̃̇ = ṗ_d − ṗ.
 ///
@@ -56,11 +54,7 @@ impl<R: Real> Controller<R> for Pd<R> {
         state: &JointState<R>,
         reference: &TaskReference<R>,
     ) -> Result<Vec2<R>> {
-        check_inputs(t, state, reference)?;
-        let posture = Posture::new(self.arm.params(), state.q);
-        let p = posture.position();
-        let j = posture.jacobian_at(p);
-        let e = TrackingError::new(reference, p, j.mul_vec(state.qd));
+        let Tracking { j, e, .. } = Tracking::new(self.arm.params(), t, state, reference)?;
         let Gains { kp, kd } = self.gains;
         let f = [kp * e.p[0] + kd * e.v[0], kp * e.p[1] + kd * e.v[1]];
         check_torque(mul_transpose(&j, f))

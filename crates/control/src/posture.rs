@@ -1,8 +1,11 @@
 //! Kinematics shared inside one controller step: one `sin_cos` of q1 and one of q1 + q2 give
 //! p, J, J̇, cos q2 and sin q2 (the "careful" evaluation the fair baselines use).
 
-use fuzzymap_arm::{ArmError, ArmParams, Mat2, Vec2};
+use fuzzymap_arm::{ArmError, ArmParams, Mat2, Vec2, SINGULARITY_TOLERANCE};
 use fuzzymap_real::Real;
+
+use crate::error::Result;
+use crate::types::{check_inputs, JointState, TaskReference, TrackingError};
 
 /// sin/cos of q1 and q1 + q2 and what follows from them by a few flops.
 #[derive(Debug, Clone, Copy)]
@@ -74,7 +77,11 @@ impl<R: Real> Posture<R> {
 /// 1 / det J after the singularity check of [`fuzzymap_arm::invert_jacobian`]
 /// (|det J| ≤ `tol`, m², or a non-finite det is singular).
 #[inline]
-pub(crate) fn inverse_det<R: Real>(det: R, tol: R, q: Vec2<R>) -> Result<R, ArmError> {
+pub(crate) fn inverse_det<R: Real>(
+    det: R,
+    tol: R,
+    q: Vec2<R>,
+) -> core::result::Result<R, ArmError> {
     if !det.is_finite() || det.abs() <= tol {
         return Err(ArmError::Singular {
             q1: q[0].to_f64(),
@@ -103,4 +110,44 @@ pub(crate) fn mul_transpose<R: Real>(j: &Mat2<R>, v: Vec2<R>) -> Vec2<R> {
         m[0][0] * v[0] + m[1][0] * v[1],
         m[0][1] * v[0] + m[1][1] * v[1],
     ]
+}
+
+/// The shared prologue of the careful laws: the posture, p = FK(q), m, J(q), m/rad, and the
+/// tracking errors p̃, p̃̇ with ṗ = J q̇ from the measured q̇.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Tracking<R> {
+    /// sin/cos of q1 and q1 + q2.
+    pub(crate) posture: Posture<R>,
+    /// p = FK(q), m.
+    pub(crate) p: Vec2<R>,
+    /// J(q), m/rad.
+    pub(crate) j: Mat2<R>,
+    /// p̃ = p_d − p, m, and p̃̇ = ṗ_d − J q̇, m/s.
+    pub(crate) e: TrackingError<R>,
+}
+
+impl<R: Real> Tracking<R> {
+    /// Checks the inputs, then two `sin_cos` calls give p and J, and ṗ = J q̇ gives the errors.
+    ///
+    /// # Errors
+    /// [`crate::ControlError::NonFinite`] for a non-finite time, measurement or reference.
+    #[inline]
+    pub(crate) fn new(
+        params: &ArmParams<R>,
+        t: R,
+        state: &JointState<R>,
+        reference: &TaskReference<R>,
+    ) -> Result<Self> {
+        check_inputs(t, state, reference)?;
+        let posture = Posture::new(params, state.q);
+        let p = posture.position();
+        let j = posture.jacobian_at(p);
+        let e = TrackingError::new(reference, p, j.mul_vec(state.qd));
+        Ok(Tracking { posture, p, j, e })
+    }
+}
+
+/// The singularity threshold on |det J|, m²: [`SINGULARITY_TOLERANCE`] · l1 l2.
+pub(crate) fn det_tolerance<R: Real>(params: &ArmParams<R>) -> R {
+    R::from_f64(SINGULARITY_TOLERANCE) * params.l1 * params.l2
 }

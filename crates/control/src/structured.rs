@@ -6,10 +6,8 @@ use fuzzymap_real::Real;
 
 use crate::error::Result;
 use crate::fmt::{check_map, eval_map};
-use crate::posture::Posture;
-use crate::types::{
-    check_inputs, check_torque, Controller, Gains, JointState, TaskReference, TrackingError,
-};
+use crate::posture::Tracking;
+use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 
 /// The six one-input (radius, m) maps of the radius-dependent factors
 /// ([`fuzzymap_arm::StructuredFactors`]: kt21 = −l2 sin γ, kt22 = l2 cos γ, m; B K⁻¹, kg m).
@@ -120,11 +118,7 @@ impl<R: Real> Controller<R> for PdFmtStructured<R> {
         state: &JointState<R>,
         reference: &TaskReference<R>,
     ) -> Result<Vec2<R>> {
-        check_inputs(t, state, reference)?;
-        let posture = Posture::new(self.arm.params(), state.q);
-        let p = posture.position();
-        let pd = posture.jacobian_at(p).mul_vec(state.qd);
-        let e = TrackingError::new(reference, p, pd);
+        let Tracking { posture, p, e, .. } = Tracking::new(self.arm.params(), t, state, reference)?;
         let Gains { kp, kd } = self.gains;
         let sigma = e.sigma(kp);
         let accel = e.accel_ref(reference, kp);
