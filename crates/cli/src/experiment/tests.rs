@@ -1,3 +1,4 @@
+#![cfg(test)]
 //! The experiment loader: defaults, one test per kind of bad input.
 
 use approx::assert_relative_eq;
