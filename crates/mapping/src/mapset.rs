@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use fuzzymap_arm::{rotation_neg, Mat2};
-use fuzzymap_fis::{read_fis_file, write_fis, Evaluator, Fis, NoFirePolicy};
+use fuzzymap_fis::{read_fis_file, write_fis, Consequent, Evaluator, Fis, NoFirePolicy};
 
 use crate::config::InputVar;
 use crate::element::{element_index, Matrix, SetupKind};
@@ -21,6 +21,19 @@ pub struct ElementMap {
     /// The map's inputs, angle (rad) first, radius (m) second.
     pub inputs: Vec<InputVar>,
     evaluator: Evaluator<f64>,
+}
+
+/// A map's layout, as the tables print it (each output formats it its own way).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct MapLayout<'a> {
+    /// The input names, angle first.
+    pub inputs: Vec<&'a str>,
+    /// The number of MFs of each input.
+    pub mfs: Vec<usize>,
+    /// The MATLAB type name of the first input's first MF (`None` without inputs or MFs).
+    pub input_mf: Option<&'static str>,
+    /// The first output's consequent type, `"constant"` or `"linear"` (`None` without terms).
+    pub output: Option<&'static str>,
 }
 
 /// The result of evaluating a map at one point.
@@ -62,6 +75,28 @@ impl ElementMap {
             inputs,
             evaluator,
         })
+    }
+
+    /// The map's layout: inputs, MFs per input, input MF type and output type.
+    pub fn layout(&self) -> MapLayout<'_> {
+        let fis = self.fis();
+        MapLayout {
+            inputs: self.inputs.iter().map(|v| v.as_str()).collect(),
+            mfs: fis.inputs.iter().map(|v| v.terms.len()).collect(),
+            input_mf: fis
+                .inputs
+                .first()
+                .and_then(|v| v.terms.first())
+                .map(|t| t.mf.type_name()),
+            output: fis
+                .outputs
+                .first()
+                .and_then(|o| o.terms.first())
+                .map(|t| match t.consequent {
+                    Consequent::Constant(_) => "constant",
+                    Consequent::Linear(_) => "linear",
+                }),
+        }
     }
 
     /// The Sugeno system.

@@ -5,7 +5,6 @@ use core::fmt::Write as _;
 use std::collections::BTreeMap;
 
 use fuzzymap_arm::{Arm, Vec2};
-use fuzzymap_fis::Consequent;
 use serde_json::{json, Map, Value};
 
 use crate::cost::{map_cost, MapCost};
@@ -19,30 +18,13 @@ use crate::stability::{margin_along, setup_margins, Margin};
 
 /// A map's layout for the tables: inputs, MFs per input, MF and output types.
 fn layout(map: &ElementMap) -> (String, String, String, String) {
-    let fis = map.fis();
-    let inputs: Vec<&str> = map.inputs.iter().map(|v| v.as_str()).collect();
-    let mfs: Vec<String> = fis
-        .inputs
-        .iter()
-        .map(|v| v.terms.len().to_string())
-        .collect();
-    let mf_type = fis
-        .inputs
-        .first()
-        .and_then(|v| v.terms.first())
-        .map_or("-", |t| t.mf.type_name());
-    let out = match fis.outputs.first().and_then(|o| o.terms.first()) {
-        Some(t) => match t.consequent {
-            Consequent::Constant(_) => "constant",
-            Consequent::Linear(_) => "linear",
-        },
-        None => "-",
-    };
+    let l = map.layout();
+    let mfs: Vec<String> = l.mfs.iter().map(ToString::to_string).collect();
     (
-        inputs.join("+"),
+        l.inputs.join("+"),
         format!("[{}]", mfs.join(" ")),
-        mf_type.to_string(),
-        out.to_string(),
+        l.input_mf.unwrap_or("-").to_string(),
+        l.output.unwrap_or("-").to_string(),
     )
 }
 

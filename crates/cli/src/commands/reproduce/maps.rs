@@ -3,7 +3,6 @@
 
 use anyhow::Result;
 use fuzzymap_arm::Arm;
-use fuzzymap_fis::Consequent;
 use fuzzymap_mapping::{
     linspace, matrix_element, Domain, ElementMap, ExactPoint, MapSet, MappingReport, Matrix,
     MATRIX_ELEMENTS,
@@ -53,31 +52,19 @@ fn matrix_unit(m: Matrix) -> &'static str {
 
 /// Inputs, MFs per input, input MF type and output type of one map.
 fn layout(map: &ElementMap) -> (String, String, String, String) {
-    let fis = map.fis();
-    let inputs: Vec<&str> = map.inputs.iter().map(|v| v.as_str()).collect();
-    let mfs: Vec<String> = fis
-        .inputs
-        .iter()
-        .map(|v| v.terms.len().to_string())
-        .collect();
+    let l = map.layout();
+    let mfs: Vec<String> = l.mfs.iter().map(ToString::to_string).collect();
     let mfs = if mfs.len() == 1 {
         mfs.concat()
     } else {
         format!("[{}]", mfs.join(" "))
     };
-    let mf = fis
-        .inputs
-        .first()
-        .and_then(|v| v.terms.first())
-        .map_or("—", |t| t.mf.type_name());
-    let out = match fis.outputs.first().and_then(|o| o.terms.first()) {
-        Some(t) => match t.consequent {
-            Consequent::Constant(_) => "constant",
-            Consequent::Linear(_) => "linear",
-        },
-        None => "—",
-    };
-    (inputs.join(" and "), mfs, mf.into(), out.into())
+    (
+        l.inputs.join(" and "),
+        mfs,
+        l.input_mf.unwrap_or("—").into(),
+        l.output.unwrap_or("—").into(),
+    )
 }
 
 /// One table per trained setup: per element errors, and for a structured setup also the
