@@ -2,6 +2,7 @@
 
 mod anfis;
 mod bench;
+mod common;
 mod eval;
 mod reproduce;
 mod simulate;

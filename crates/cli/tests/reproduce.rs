@@ -1,10 +1,12 @@
 //! `fuzzymap reproduce` end to end on a short experiment: every output is there, with the
 //! keys of issue 5's summary.json, and the controllers keep the paper's ordering.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 use serde_json::Value;
+
+use crate::common::scratch;
 
 /// The paper's experiment, shortened: 3 s of Eq. 19 and 3 training epochs per map.
 const SHORT: &str = r#"
@@ -32,13 +34,6 @@ const CONTROLLERS: [&str; 6] = [
     "fmt_structured",
     "full",
 ];
-
-fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
 fn reproduce(dir: &Path, experiment: &str) -> std::process::Output {
     let exp = dir.join("short.toml");

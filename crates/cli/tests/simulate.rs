@@ -6,6 +6,8 @@ use std::process::{Command, Output};
 
 use serde_json::Value;
 
+use crate::common;
+
 /// Eq. 19 shortened to 2 s, and quick map training.
 const SHORT: &str = r#"
 [trajectory]
@@ -21,10 +23,7 @@ epochs = 3
 "#;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("simulate-{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::scratch(&format!("simulate-{name}"))
 }
 
 fn simulate(dir: &Path, experiment: &str, controller: &str, extra: &[&str]) -> Output {
