@@ -1,0 +1,208 @@
+//! Joint-space dynamics of the chain (paper Eq. 1 for n joints: B(q) q̈ + C(q, q̇) q̇ + g(q) +
+//! F(q̇) = τ): RNEA, CRBA and forward dynamics by Cholesky (Featherstone 2008, ch. 5–6).
+
+use fuzzymap_real::Real;
+
+use crate::error::{ChainError, Result};
+use crate::model::Chain;
+use crate::spatial::{Force, Motion, Placement};
+
+impl<R: Real, const N: usize> Chain<R, N> {
+    /// The placement of each body in the previous one's frame (the base's for body 1).
+    #[inline]
+    pub(crate) fn link_placements(&self, q: &[R; N]) -> [Placement<R>; N] {
+        let mut m = [Placement::identity(); N];
+        for ((mi, link), &qi) in m.iter_mut().zip(&self.links).zip(q) {
+            *mi = link.placement(qi);
+        }
+        m
+    }
+
+    /// The recursive Newton–Euler algorithm with an explicit base acceleration (base
+    /// coordinates): a₀ = −g for the dynamics, 0 for kinematic drifts.
+    fn rnea_with(&self, q: &[R; N], qd: &[R; N], qdd: &[R; N], gravity: bool) -> [R; N] {
+        let placements = self.link_placements(q);
+        let g = if gravity { self.gravity } else { [R::ZERO; 3] };
+        let mut parent_acc = Motion {
+            lin: [-g[0], -g[1], -g[2]],
+            ang: [R::ZERO; 3],
+        };
+        let mut parent_vel = Motion::zero();
+        let mut forces = [Force::default(); N];
+        for i in 0..N {
+            let link = &self.links[i];
+            let s = link.subspace();
+            let vj = s.scale(qd[i]);
+            let v = placements[i].act_inv_motion(&parent_vel).add(&vj);
+            let a = placements[i]
+                .act_inv_motion(&parent_acc)
+                .add(&s.scale(qdd[i]))
+                .add(&v.cross_motion(&vj));
+            let inertia = &link.inertia;
+            forces[i] = inertia
+                .momentum(&a)
+                .add(&v.cross_force(&inertia.momentum(&v)));
+            parent_vel = v;
+            parent_acc = a;
+        }
+        let mut tau = [R::ZERO; N];
+        for i in (0..N).rev() {
+            let link = &self.links[i];
+            tau[i] = link.subspace().dot_force(&forces[i]) + link.drive.armature() * qdd[i];
+            if i > 0 {
+                let f = placements[i].act_force(&forces[i]);
+                forces[i - 1] = forces[i - 1].add(&f);
+            }
+        }
+        tau
+    }
+
+    /// Inverse dynamics τ = B(q) q̈ + C(q, q̇) q̇ + g(q) (RNEA; Eq. 1 without friction), N·m
+    /// (N for prismatic joints). q in rad (m), q̇ in rad/s, q̈ in rad/s². The rotor inertia
+    /// k² J_m of each drive is included (Pinocchio's armature); friction is not
+    /// ([`Chain::friction`]).
+    ///
+    /// # Example
+    /// ```
+    /// # #[cfg(feature = "std")] {
+    /// use fuzzymap_chain::{Chain, ChainSpec};
+    /// let urdf = r#"<robot name="pendulum"><link name="base"/>
+    ///   <link name="rod"><inertial><origin xyz="0.5 0 0"/><mass value="2"/>
+    ///     <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+    ///   <joint name="j" type="continuous"><parent link="base"/><child link="rod"/>
+    ///     <axis xyz="0 1 0"/></joint></robot>"#;
+    /// let chain = Chain::<f64, 1>::from_urdf_str(urdf, &ChainSpec::new("rod"))?;
+    /// // Horizontal rod, at rest: τ = m g l_c = 2 · 9.81 · 0.5 N·m about −y.
+    /// let tau = chain.inverse_dynamics(&[0.0], &[0.0], &[0.0]);
+    /// assert!((tau[0] + 9.81).abs() < 1e-12);
+    /// # }
+    /// # Ok::<(), fuzzymap_chain::ChainError>(())
+    /// ```
+    pub fn inverse_dynamics(&self, q: &[R; N], qd: &[R; N], qdd: &[R; N]) -> [R; N] {
+        self.rnea_with(q, qd, qdd, true)
+    }
+
+    /// The nonlinear effects C(q, q̇) q̇ + g(q) (RNEA with q̈ = 0), N·m.
+    pub fn nonlinear_effects(&self, q: &[R; N], qd: &[R; N]) -> [R; N] {
+        self.rnea_with(q, qd, &[R::ZERO; N], true)
+    }
+
+    /// The Coriolis and centrifugal torques C(q, q̇) q̇ (RNEA with q̈ = 0 and no gravity), N·m.
+    pub fn coriolis(&self, q: &[R; N], qd: &[R; N]) -> [R; N] {
+        self.rnea_with(q, qd, &[R::ZERO; N], false)
+    }
+
+    /// The gravity torques g(q) (RNEA with q̇ = q̈ = 0), N·m.
+    pub fn gravity_torque(&self, q: &[R; N]) -> [R; N] {
+        self.rnea_with(q, &[R::ZERO; N], &[R::ZERO; N], true)
+    }
+
+    /// The friction torques F(q̇) = b q̇ + f_c sign(q̇) of the drives (sign(0) = 0), N·m.
+    pub fn friction(&self, qd: &[R; N]) -> [R; N] {
+        let mut f = [R::ZERO; N];
+        for ((fi, link), &v) in f.iter_mut().zip(&self.links).zip(qd) {
+            let d = &link.drive;
+            let sign = if v > R::ZERO {
+                R::ONE
+            } else if v < R::ZERO {
+                -R::ONE
+            } else {
+                R::ZERO
+            };
+            *fi = d.viscous * v + d.coulomb * sign;
+        }
+        f
+    }
+
+    /// The joint-space inertia matrix B(q) (CRBA; symmetric positive definite for massive
+    /// bodies), kg·m², with the drives' rotor inertias k² J_m on the diagonal.
+    pub fn mass_matrix(&self, q: &[R; N]) -> [[R; N]; N] {
+        let placements = self.link_placements(q);
+        let mut composite = [self.links[0].inertia; N];
+        for (c, link) in composite.iter_mut().zip(&self.links) {
+            *c = link.inertia;
+        }
+        for i in (1..N).rev() {
+            let child = composite[i].transformed(&placements[i]);
+            composite[i - 1] = composite[i - 1].add(&child);
+        }
+        let mut b = [[R::ZERO; N]; N];
+        for i in 0..N {
+            let s = self.links[i].subspace();
+            let mut f = composite[i].momentum(&s);
+            b[i][i] = s.dot_force(&f) + self.links[i].drive.armature();
+            for j in (0..i).rev() {
+                f = placements[j + 1].act_force(&f);
+                let bij = self.links[j].subspace().dot_force(&f);
+                b[i][j] = bij;
+                b[j][i] = bij;
+            }
+        }
+        b
+    }
+
+    /// Forward dynamics q̈ = B(q)⁻¹ (τ − C(q, q̇) q̇ − g(q) − F(q̇)) (Eq. 1 solved by Cholesky),
+    /// rad/s². τ in N·m.
+    ///
+    /// # Errors
+    /// [`ChainError::NotPositiveDefinite`] when B(q) is not positive definite.
+    pub fn forward_dynamics(&self, q: &[R; N], qd: &[R; N], tau: &[R; N]) -> Result<[R; N]> {
+        let nle = self.nonlinear_effects(q, qd);
+        let friction = self.friction(qd);
+        let mut rhs = [R::ZERO; N];
+        for i in 0..N {
+            rhs[i] = tau[i] - nle[i] - friction[i];
+        }
+        let l = cholesky(&self.mass_matrix(q))?;
+        Ok(cholesky_solve(&l, rhs))
+    }
+}
+
+/// The lower Cholesky factor L of a symmetric positive definite A = L Lᵀ.
+///
+/// # Errors
+/// [`ChainError::NotPositiveDefinite`] at the first pivot that is not positive.
+pub fn cholesky<R: Real, const N: usize>(a: &[[R; N]; N]) -> Result<[[R; N]; N]> {
+    let mut l = [[R::ZERO; N]; N];
+    for j in 0..N {
+        let mut d = a[j][j];
+        for k in 0..j {
+            d -= l[j][k] * l[j][k];
+        }
+        if d.partial_cmp(&R::ZERO) != Some(core::cmp::Ordering::Greater) {
+            return Err(ChainError::NotPositiveDefinite {
+                index: j,
+                pivot: d.to_f64(),
+            });
+        }
+        let ljj = d.sqrt();
+        l[j][j] = ljj;
+        for i in j + 1..N {
+            let mut s = a[i][j];
+            for k in 0..j {
+                s -= l[i][k] * l[j][k];
+            }
+            l[i][j] = s / ljj;
+        }
+    }
+    Ok(l)
+}
+
+/// Solves L Lᵀ x = b for x, given the Cholesky factor L.
+pub fn cholesky_solve<R: Real, const N: usize>(l: &[[R; N]; N], mut b: [R; N]) -> [R; N] {
+    for i in 0..N {
+        for k in 0..i {
+            let t = l[i][k] * b[k];
+            b[i] -= t;
+        }
+        b[i] /= l[i][i];
+    }
+    for i in (0..N).rev() {
+        for k in i + 1..N {
+            let t = l[k][i] * b[k];
+            b[i] -= t;
+        }
+        b[i] /= l[i][i];
+    }
+    b
+}

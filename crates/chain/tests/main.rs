@@ -1,0 +1,6 @@
+//! Integration tests of fuzzymap-chain (one binary, one module per topic).
+
+mod common;
+mod conformance;
+mod properties;
+mod urdf_errors;
