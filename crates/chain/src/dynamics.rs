@@ -166,8 +166,8 @@ pub fn cholesky<R: Real, const N: usize>(a: &[[R; N]; N]) -> Result<[[R; N]; N]>
     let mut l = [[R::ZERO; N]; N];
     for j in 0..N {
         let mut d = a[j][j];
-        for k in 0..j {
-            d -= l[j][k] * l[j][k];
+        for &x in &l[j][..j] {
+            d -= x * x;
         }
         if d.partial_cmp(&R::ZERO) != Some(core::cmp::Ordering::Greater) {
             return Err(ChainError::NotPositiveDefinite {
@@ -179,8 +179,8 @@ pub fn cholesky<R: Real, const N: usize>(a: &[[R; N]; N]) -> Result<[[R; N]; N]>
         l[j][j] = ljj;
         for i in j + 1..N {
             let mut s = a[i][j];
-            for k in 0..j {
-                s -= l[i][k] * l[j][k];
+            for (x, y) in l[i][..j].iter().zip(&l[j][..j]) {
+                s -= *x * *y;
             }
             l[i][j] = s / ljj;
         }

@@ -126,6 +126,14 @@ impl<R: Real> Placement<R> {
             translation: [R::ZERO; 3],
         }
     }
+    /// A URDF `<origin xyz rpy>`: translation xyz (m), rotation Rz(yaw) Ry(pitch) Rx(roll)
+    /// from roll-pitch-yaw angles (rad).
+    pub fn from_xyz_rpy(xyz: Vec3<R>, roll_pitch_yaw: Vec3<R>) -> Self {
+        Self {
+            rotation: rpy(roll_pitch_yaw),
+            translation: xyz,
+        }
+    }
     /// self ∘ other: the placement of other's child in self's parent.
     pub fn compose(&self, other: &Self) -> Self {
         Self {

@@ -8,7 +8,7 @@ use roxmltree::Node;
 use crate::error::{ChainError, Result};
 use crate::inertia::SpatialInertia;
 use crate::model::JointLimits;
-use crate::spatial::{rpy, Placement};
+use crate::spatial::Placement;
 
 /// A `<link>`: its name, line and inertial (about the link frame's origin).
 #[derive(Debug, Clone)]
@@ -121,10 +121,11 @@ impl Ctx<'_, '_> {
         let Some(o) = child(parent, "origin") else {
             return Ok(Placement::identity());
         };
-        Ok(Placement {
-            rotation: rpy(self.triple(o, "rpy", [0.0; 3])?),
-            translation: self.triple(o, "xyz", [0.0; 3])?,
-        })
+        let xyz = self.triple(o, "xyz", [0.0; 3])?;
+        Ok(Placement::from_xyz_rpy(
+            xyz,
+            self.triple(o, "rpy", [0.0; 3])?,
+        ))
     }
 
     fn link(&self, node: Node<'_, '_>) -> Result<RawLink> {
