@@ -97,6 +97,37 @@ impl<R: Real, const N: usize> Chain<R, N> {
         self.rnea_with(q, &[R::ZERO; N], &[R::ZERO; N], true)
     }
 
+    /// The potential energy U(q) = −Σ m_i gᵀ c_i of the bodies in the gravity field, J
+    /// (zero at the base origin); g(q) = ∂U/∂q.
+    pub fn potential_energy(&self, q: &[R; N]) -> R {
+        let placements = self.link_placements(q);
+        let mut body = Placement::identity();
+        let mut u = R::ZERO;
+        for (link, placement) in self.links.iter().zip(&placements) {
+            body = body.compose(placement);
+            let h = &link.inertia.first_moment;
+            // m c in base coordinates = R h + m p.
+            let mc = crate::spatial::add(
+                crate::spatial::mat_vec(&body.rotation, *h),
+                crate::spatial::scale(link.inertia.mass, body.translation),
+            );
+            u -= crate::spatial::dot(self.gravity, mc);
+        }
+        u
+    }
+
+    /// The kinetic energy T = ½ q̇ᵀ B(q) q̇, J (rotor inertias included).
+    pub fn kinetic_energy(&self, q: &[R; N], qd: &[R; N]) -> R {
+        let b = self.mass_matrix(q);
+        let mut t = R::ZERO;
+        for i in 0..N {
+            for j in 0..N {
+                t += qd[i] * b[i][j] * qd[j];
+            }
+        }
+        t / R::from_f64(2.0)
+    }
+
     /// The friction torques F(q̇) = b q̇ + f_c sign(q̇) of the drives (sign(0) = 0), N·m.
     pub fn friction(&self, qd: &[R; N]) -> [R; N] {
         let mut f = [R::ZERO; N];
