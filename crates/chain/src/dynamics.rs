@@ -12,8 +12,8 @@ impl<R: Real, const N: usize> Chain<R, N> {
     #[inline]
     pub(crate) fn link_placements(&self, q: &[R; N]) -> [Placement<R>; N] {
         let mut m = [Placement::identity(); N];
-        for ((mi, link), &qi) in m.iter_mut().zip(&self.links).zip(q) {
-            *mi = link.placement(qi);
+        for (i, mi) in m.iter_mut().enumerate() {
+            *mi = self.links[i].placement(q[i], self.aligned[i]);
         }
         m
     }

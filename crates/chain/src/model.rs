@@ -4,7 +4,38 @@ use fuzzymap_real::Real;
 
 use crate::error::{ChainError, Result};
 use crate::inertia::SpatialInertia;
-use crate::spatial::{axis_angle, dot, scale, Motion, Placement, Vec3};
+use crate::spatial::{add, axis_angle, dot, mat_vec, scale, Motion, Placement, Vec3};
+
+/// Whether a joint axis is a coordinate axis ±e_k, so that its rotation needs 12 products
+/// instead of Rodrigues' formula and a 3 × 3 product (Pinocchio's RevoluteX/Y/Z joints).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum AxisAlignment {
+    /// The axis is +e_index (or −e_index).
+    Unit {
+        /// 0, 1, 2 for x, y, z.
+        index: usize,
+        /// True for −e_index.
+        negative: bool,
+    },
+    /// Any other unit axis.
+    General,
+}
+
+impl AxisAlignment {
+    fn of<R: Real>(axis: &Vec3<R>) -> Self {
+        let a = axis.map(|x| x.to_f64());
+        for index in 0..3 {
+            let (b, c) = (a[(index + 1) % 3], a[(index + 2) % 3]);
+            if b == 0.0 && c == 0.0 && (a[index].abs() - 1.0).abs() <= f64::EPSILON {
+                return Self::Unit {
+                    index,
+                    negative: a[index] < 0.0,
+                };
+            }
+        }
+        Self::General
+    }
+}
 
 /// How a joint moves (fixed joints never reach the model: they are merged into a body).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -87,19 +118,36 @@ pub struct Link<R> {
 
 impl<R: Real> Link<R> {
     /// The placement of the body in the previous body's frame at joint position q (rad or m).
+    /// `aligned` is the joint's [`AxisAlignment`] (precomputed by [`Chain::new`]).
     #[inline]
-    pub(crate) fn placement(&self, q: R) -> Placement<R> {
-        let joint = match self.kind {
-            JointKind::Revolute => Placement {
+    pub(crate) fn placement(&self, q: R, aligned: AxisAlignment) -> Placement<R> {
+        let t = &self.joint_placement;
+        match (self.kind, aligned) {
+            (JointKind::Revolute, AxisAlignment::Unit { index, negative }) => {
+                let (s, c) = q.sin_cos();
+                let s = if negative { -s } else { s };
+                // R_T R_k(q): two columns of R_T turn in their plane, the axis column stays.
+                let (a, b) = ((index + 1) % 3, (index + 2) % 3);
+                let mut rotation = t.rotation;
+                for row in &mut rotation {
+                    let (ra, rb) = (row[a], row[b]);
+                    row[a] = c * ra + s * rb;
+                    row[b] = c * rb - s * ra;
+                }
+                Placement {
+                    rotation,
+                    translation: t.translation,
+                }
+            }
+            (JointKind::Revolute, AxisAlignment::General) => t.compose(&Placement {
                 rotation: axis_angle(self.axis, q),
                 translation: [R::ZERO; 3],
+            }),
+            (JointKind::Prismatic, _) => Placement {
+                rotation: t.rotation,
+                translation: add(t.translation, mat_vec(&t.rotation, scale(q, self.axis))),
             },
-            JointKind::Prismatic => Placement {
-                rotation: crate::spatial::identity(),
-                translation: scale(q, self.axis),
-            },
-        };
-        self.joint_placement.compose(&joint)
+        }
     }
 
     /// The joint's motion subspace S (unit twist per unit q̇), in the body frame.
@@ -127,6 +175,7 @@ pub struct Chain<R, const N: usize> {
     pub(crate) links: [Link<R>; N],
     pub(crate) tool: Placement<R>,
     pub(crate) gravity: Vec3<R>,
+    pub(crate) aligned: [AxisAlignment; N],
 }
 
 impl<R: Real, const N: usize> Chain<R, N> {
@@ -151,10 +200,12 @@ impl<R: Real, const N: usize> Chain<R, N> {
         };
         finite_all("tool placement", &placement_numbers(&tool)).map_err(invalid)?;
         finite_all("gravity", &gravity).map_err(invalid)?;
+        let aligned = links.map(|l| AxisAlignment::of(&l.axis));
         Ok(Self {
             links,
             tool,
             gravity,
+            aligned,
         })
     }
 

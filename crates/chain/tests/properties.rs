@@ -48,9 +48,9 @@ fn lagrange_residual<const N: usize>(chain: &Chain<f64, N>, q: &[f64; N], qd: &[
 fn check_all<const N: usize>(chain: &Chain<f64, N>, q: [f64; N], qd: [f64; N], tau: [f64; N]) {
     // B symmetric positive definite.
     let b = chain.mass_matrix(&q);
-    for i in 0..N {
-        for j in 0..N {
-            assert_eq!(b[i][j].to_bits(), b[j][i].to_bits());
+    for (i, row) in b.iter().enumerate() {
+        for (j, bij) in row.iter().enumerate() {
+            assert_eq!(bij.to_bits(), b[j][i].to_bits());
         }
     }
     assert!(cholesky(&b).is_ok(), "B(q) positive definite at {q:?}");

@@ -38,7 +38,10 @@ fn continuous_is_revolute_without_limits_and_axes_are_normalised() {
     let c = read::<1>(&text, &ChainSpec::new("a")).expect("reads");
     let l = &c.chain.links()[0];
     assert_eq!(l.kind, JointKind::Revolute);
-    assert_eq!(l.axis, [0.0, 0.0, 1.0]);
+    assert_eq!(
+        l.axis.map(f64::to_bits),
+        [0.0, 0.0, 1.0f64].map(f64::to_bits)
+    );
     assert!(l.limits.lower == f64::NEG_INFINITY && l.limits.upper == f64::INFINITY);
     assert_eq!(c.joint_names, ["j"]);
 }
@@ -57,7 +60,7 @@ fn prismatic_cart_with_pendulum_has_the_closed_form_inertia() {
     ));
     let c = read::<2>(&text, &ChainSpec::new("a")).expect("reads").chain;
     assert_eq!(c.links()[0].kind, JointKind::Prismatic);
-    assert_eq!(c.links()[0].limits.upper, 1.0);
+    assert_eq!(c.links()[0].limits.upper.to_bits(), 1.0f64.to_bits());
     let th: f64 = 0.7;
     let b = c.mass_matrix(&[0.3, th]);
     // B = [[m_c + m, −m l sin θ], [·, I_c + m l²]].
@@ -121,7 +124,7 @@ fn a_moving_mimic_joint_is_refused_and_a_locked_one_merged() {
     );
     let c = read::<1>(&robot(&body), &ChainSpec::new("b").lock("j2", 0.0)).expect("locked mimic");
     // Both rods on one body: 4 kg.
-    assert_eq!(c.chain.links()[0].inertia.mass, 4.0);
+    assert_eq!(c.chain.links()[0].inertia.mass.to_bits(), 4.0f64.to_bits());
 }
 
 #[test]
@@ -144,7 +147,7 @@ fn branches_off_the_tool_path_are_refused_unless_fixed_or_locked() {
     assert_eq!(c.joint_names, ["j1", "side_joint"]);
     // Locking the branch merges it: 2 kg + 2 kg on body 1.
     let c = read::<1>(&robot(&body), &ChainSpec::new("a").lock("side_joint", 0.5)).expect("locked");
-    assert_eq!(c.chain.links()[0].inertia.mass, 4.0);
+    assert_eq!(c.chain.links()[0].inertia.mass.to_bits(), 4.0f64.to_bits());
 }
 
 #[test]
