@@ -303,3 +303,56 @@ fn check_link<R: Real>(link: &Link<R>) -> core::result::Result<(), Invalid> {
     at_least("viscous", d.viscous.to_f64(), false)?;
     at_least("coulomb", d.coulomb.to_f64(), false)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spatial::Placement;
+
+    /// The elementary-rotation path equals Rodrigues' formula for ±x, ±y, ±z.
+    #[test]
+    fn aligned_axes_match_rodrigues() {
+        let t = Placement::from_xyz_rpy([0.1, -0.2, 0.3], [0.4, -1.1, 2.5]);
+        for index in 0..3 {
+            for sign in [1.0, -1.0] {
+                let mut axis = [0.0; 3];
+                axis[index] = sign;
+                let link = Link {
+                    joint_placement: t,
+                    kind: JointKind::Revolute,
+                    axis,
+                    limits: JointLimits {
+                        lower: -1.0,
+                        upper: 1.0,
+                        velocity: 1.0,
+                        effort: 1.0,
+                    },
+                    drive: JointDrive::default(),
+                    inertia: crate::inertia::SpatialInertia::zero(),
+                };
+                let aligned = AxisAlignment::of(&axis);
+                assert_eq!(
+                    aligned,
+                    AxisAlignment::Unit {
+                        index,
+                        negative: sign < 0.0
+                    }
+                );
+                for q in [-2.9, -0.3, 0.0, 0.8, 3.1] {
+                    let fast = link.placement(q, aligned);
+                    let slow = link.placement(q, AxisAlignment::General);
+                    for (r, s) in fast.rotation.iter().zip(&slow.rotation) {
+                        for (a, b) in r.iter().zip(s) {
+                            assert!((a - b).abs() < 1e-15, "axis {axis:?}, q {q}: {a} vs {b}");
+                        }
+                    }
+                    assert_eq!(
+                        fast.translation.map(f64::to_bits),
+                        t.translation.map(f64::to_bits)
+                    );
+                }
+            }
+        }
+        assert_eq!(AxisAlignment::of(&[0.6, 0.8, 0.0]), AxisAlignment::General);
+    }
+}
