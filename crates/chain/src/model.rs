@@ -237,8 +237,19 @@ impl<R: Real, const N: usize> Chain<R, N> {
         Ok(())
     }
     /// Sets gravity (base coordinates, m/s²).
-    pub fn set_gravity(&mut self, gravity: Vec3<R>) {
+    ///
+    /// # Errors
+    /// [`ChainError::InvalidParameter`] when a component is not finite.
+    pub fn set_gravity(&mut self, gravity: Vec3<R>) -> Result<()> {
+        finite_all("gravity", &gravity).map_err(|(key, value, expected)| {
+            ChainError::InvalidParameter {
+                key,
+                value,
+                expected,
+            }
+        })?;
         self.gravity = gravity;
+        Ok(())
     }
 }
 

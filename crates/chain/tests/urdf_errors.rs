@@ -257,7 +257,25 @@ fn names_counts_and_numbers_are_checked() {
         ),
         "{e}"
     );
-    assert!(Chain::<f64, 1>::from_urdf_str(&text, &ChainSpec::new("a")).is_ok());
+    let two_roots = text.replace("</robot>", "<link name=\"loose\"/></robot>");
+    let e = expect_err::<1>(&two_roots, &ChainSpec::new("a"));
+    assert!(
+        matches!(&e, ChainError::Name { what: "link", name, .. } if name == "loose"),
+        "{e}"
+    );
+    let mut chain = Chain::<f64, 1>::from_urdf_str(&text, &ChainSpec::new("a")).expect("reads");
+    let e = chain
+        .set_gravity([0.0, f64::NAN, 0.0])
+        .expect_err("NaN gravity");
+    assert!(
+        matches!(e, ChainError::InvalidParameter { key: "gravity", .. }),
+        "{e}"
+    );
+    // Gravity along −z, the axis along z: no gravity torque; along x it acts.
+    assert!(chain.gravity_torque(&[0.3])[0].abs() < 1e-15);
+    chain.set_gravity([-9.81, 0.0, 0.0]).expect("finite");
+    let expected = -9.81 * 2.0 * 0.5 * 0.3f64.sin();
+    assert!((chain.gravity_torque(&[0.3])[0] - expected).abs() < 1e-12);
 }
 
 #[test]

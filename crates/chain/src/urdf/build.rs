@@ -83,6 +83,19 @@ fn path_to_tool(file: &str, robot: &RawRobot, tool: &str) -> Result<(Vec<usize>,
             }
         }
     }
+    if let Some(second) = robot
+        .links
+        .iter()
+        .filter(|l| !parent_joint.contains_key(l.name.as_str()))
+        .nth(1)
+    {
+        return Err(name_error(
+            file,
+            "link",
+            &second.name,
+            "a single root link (one tree)",
+        ));
+    }
     if !known.contains_key(tool) {
         return Err(name_error(file, "tool link", tool, "a <link> of the URDF"));
     }
@@ -187,13 +200,19 @@ fn joint_motion(kind: JointKind, axis: [f64; 3], q: f64) -> Placement<f64> {
     }
 }
 
-/// Builds the chain to `spec.tool` from a parsed URDF.
-pub(crate) fn build(file: &str, robot: &RawRobot, spec: &ChainSpec) -> Result<Built> {
-    let (path, base) = path_to_tool(file, robot, &spec.tool)?;
-    let roles = roles(file, robot, spec, &path, &base, &spec.tool)?;
-    // Each link's body (None = the base) and its placement in that body's frame.
-    let mut frame: HashMap<&str, (Option<usize>, Placement<f64>)> = HashMap::new();
-    frame.insert(base.as_str(), (None, Placement::identity()));
+/// Each link's body (None = the base) and its placement in that body's frame.
+type Frames<'a> = HashMap<&'a str, (Option<usize>, Placement<f64>)>;
+
+/// Places every link reachable from the base in its body's frame, and makes the moving
+/// joints' links (with zero inertia) and names, base to tool.
+fn place<'a>(
+    file: &str,
+    robot: &'a RawRobot,
+    roles: &[Role],
+    base: &'a str,
+) -> Result<(Frames<'a>, Vec<Link<f64>>, Vec<String>)> {
+    let mut frame: Frames<'a> = HashMap::new();
+    frame.insert(base, (None, Placement::identity()));
     let count = roles
         .iter()
         .filter(|r| matches!(r, Role::Moving(_)))
@@ -213,25 +232,20 @@ pub(crate) fn build(file: &str, robot: &RawRobot, spec: &ChainSpec) -> Result<Bu
                 continue;
             }
             let origin = parent_in_body.compose(&joint.origin);
-            let placed = match roles[j] {
-                Role::Rigid(q) => match kind_of(joint) {
-                    Some(k) => (
-                        body,
-                        origin.compose(&joint_motion(k, unit_axis(file, joint)?, q)),
-                    ),
-                    None => (body, origin),
-                },
-                Role::Moving(k) => {
-                    let kind = kind_of(joint).unwrap_or(JointKind::Revolute);
-                    let axis = unit_axis(file, joint)?;
-                    let inertia = SpatialInertia::zero();
+            let placed = match (roles[j], kind_of(joint)) {
+                (Role::Rigid(q), Some(k)) => (
+                    body,
+                    origin.compose(&joint_motion(k, unit_axis(file, joint)?, q)),
+                ),
+                (Role::Rigid(_), None) => (body, origin),
+                (Role::Moving(k), kind) => {
                     slots[k] = Some(Link {
                         joint_placement: origin,
-                        kind,
-                        axis,
+                        kind: kind.unwrap_or(JointKind::Revolute),
+                        axis: unit_axis(file, joint)?,
                         limits: joint.limits,
                         drive: JointDrive::default(),
-                        inertia,
+                        inertia: SpatialInertia::zero(),
                     });
                     names[k] = joint.name.clone();
                     (Some(k), Placement::identity())
@@ -242,7 +256,14 @@ pub(crate) fn build(file: &str, robot: &RawRobot, spec: &ChainSpec) -> Result<Bu
             progress = true;
         }
     }
-    let mut links: Vec<Link<f64>> = slots.into_iter().flatten().collect();
+    Ok((frame, slots.into_iter().flatten().collect(), names))
+}
+
+/// Builds the chain to `spec.tool` from a parsed URDF.
+pub(crate) fn build(file: &str, robot: &RawRobot, spec: &ChainSpec) -> Result<Built> {
+    let (path, base) = path_to_tool(file, robot, &spec.tool)?;
+    let roles = roles(file, robot, spec, &path, &base, &spec.tool)?;
+    let (frame, mut links, names) = place(file, robot, &roles, &base)?;
     let mut has_inertial = std::vec![false; links.len()];
     for link in &robot.links {
         let (Some(&(Some(body), placement)), Some(inertial)) =
@@ -253,19 +274,17 @@ pub(crate) fn build(file: &str, robot: &RawRobot, spec: &ChainSpec) -> Result<Bu
         links[body].inertia = links[body].inertia.add(&inertial.transformed(&placement));
         has_inertial[body] = true;
     }
-    for (k, has) in has_inertial.iter().enumerate() {
-        if !has {
-            let joint = robot
-                .joints
-                .iter()
-                .find(|j| j.name == names[k])
-                .map_or(String::new(), |j| j.child.clone());
-            return Err(ChainError::MissingInertial {
-                file: file.to_string(),
-                joint: names[k].clone(),
-                link: joint,
-            });
-        }
+    if let Some(k) = has_inertial.iter().position(|has| !has) {
+        let link = robot
+            .joints
+            .iter()
+            .find(|j| j.name == names[k])
+            .map_or("", |j| &j.child);
+        return Err(ChainError::MissingInertial {
+            file: file.to_string(),
+            joint: names[k].clone(),
+            link: link.to_string(),
+        });
     }
     for (name, drive) in &spec.drives {
         let k = names
@@ -277,12 +296,8 @@ pub(crate) fn build(file: &str, robot: &RawRobot, spec: &ChainSpec) -> Result<Bu
     let tool = match frame.get(spec.tool.as_str()) {
         Some(&(Some(_), placement)) => placement,
         _ => {
-            return Err(name_error(
-                file,
-                "tool link",
-                &spec.tool,
-                "a link moved by at least one joint",
-            ))
+            let expected = "a link moved by at least one joint";
+            return Err(name_error(file, "tool link", &spec.tool, expected));
         }
     };
     Ok(Built { links, names, tool })
