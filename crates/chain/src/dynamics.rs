@@ -21,7 +21,17 @@ impl<R: Real, const N: usize> Chain<R, N> {
     /// The recursive Newton–Euler algorithm with an explicit base acceleration (base
     /// coordinates): a₀ = −g for the dynamics, 0 for kinematic drifts.
     fn rnea_with(&self, q: &[R; N], qd: &[R; N], qdd: &[R; N], gravity: bool) -> [R; N] {
-        let placements = self.link_placements(q);
+        self.rnea_at(&self.link_placements(q), qd, qdd, gravity)
+    }
+
+    /// RNEA given the link placements at q.
+    fn rnea_at(
+        &self,
+        placements: &[Placement<R>; N],
+        qd: &[R; N],
+        qdd: &[R; N],
+        gravity: bool,
+    ) -> [R; N] {
         let g = if gravity { self.gravity } else { [R::ZERO; 3] };
         let mut parent_acc = Motion {
             lin: [-g[0], -g[1], -g[2]],
@@ -148,7 +158,11 @@ impl<R: Real, const N: usize> Chain<R, N> {
     /// The joint-space inertia matrix B(q) (CRBA; symmetric positive definite for massive
     /// bodies), kg·m², with the drives' rotor inertias k² J_m on the diagonal.
     pub fn mass_matrix(&self, q: &[R; N]) -> [[R; N]; N] {
-        let placements = self.link_placements(q);
+        self.mass_matrix_at(&self.link_placements(q))
+    }
+
+    /// CRBA given the link placements at q.
+    fn mass_matrix_at(&self, placements: &[Placement<R>; N]) -> [[R; N]; N] {
         let mut composite = [self.links[0].inertia; N];
         for (c, link) in composite.iter_mut().zip(&self.links) {
             *c = link.inertia;
@@ -178,13 +192,15 @@ impl<R: Real, const N: usize> Chain<R, N> {
     /// # Errors
     /// [`ChainError::NotPositiveDefinite`] when B(q) is not positive definite.
     pub fn forward_dynamics(&self, q: &[R; N], qd: &[R; N], tau: &[R; N]) -> Result<[R; N]> {
-        let nle = self.nonlinear_effects(q, qd);
+        // One set of placements (one sin/cos per joint) for both RNEA and CRBA.
+        let placements = self.link_placements(q);
+        let nle = self.rnea_at(&placements, qd, &[R::ZERO; N], true);
         let friction = self.friction(qd);
         let mut rhs = [R::ZERO; N];
         for i in 0..N {
             rhs[i] = tau[i] - nle[i] - friction[i];
         }
-        let l = cholesky(&self.mass_matrix(q))?;
+        let l = cholesky(&self.mass_matrix_at(&placements))?;
         Ok(cholesky_solve(&l, rhs))
     }
 }
