@@ -16,7 +16,7 @@ pub struct SpatialInertia<R> {
     pub mass: R,
     /// First moment h = m c, kg·m (c the centre of mass).
     pub first_moment: Vec3<R>,
-    /// Rotational inertia about the origin I_O = I_c − m [c]×², kg·m², symmetric.
+    /// Rotational inertia about the origin `I_O = I_c − m [c]×²`, kg·m², symmetric.
     pub rotational: Mat3<R>,
 }
 
@@ -78,7 +78,7 @@ impl<R: Real> SpatialInertia<R> {
     }
 
     /// This inertia, given in the child frame of `placement`, about the parent frame's origin
-    /// in parent coordinates: I_O' = R I_O Rᵀ − [p]×[Rh]× − [Rh]×[p]× − m [p]×[p]×.
+    /// in parent coordinates: `I_O' = R I_O Rᵀ − [p]×[Rh]× − [Rh]×[p]× − m [p]×[p]×`.
     pub fn transformed(&self, placement: &Placement<R>) -> Self {
         let r = &placement.rotation;
         let p = placement.translation;

@@ -168,7 +168,7 @@ impl<R: Real> Link<R> {
 
 /// A serial chain of `N` moving joints: the computation model (no_std, allocation-free).
 ///
-/// Built from a URDF by [`Chain::from_urdf`] (feature `std`) or from [`Link`]s by
+/// Built from a URDF by `UrdfChain::from_file` or `Chain::from_urdf_str` (feature `std`) or from [`Link`]s by
 /// [`Chain::new`]. Joint order is the URDF's, from the base to the tool.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Chain<R, const N: usize> {
