@@ -24,30 +24,6 @@ fn vec2(what: &str, a: &Bound<'_, PyAny>) -> PyResult<Vec2<f64>> {
     Ok([v[0], v[1]])
 }
 
-/// The `[arm]` table of an experiment: a path (`str` or `os.PathLike`) or a TOML text (a
-/// `str` with a newline or an `=`), read by fuzzymap-experiment (every key left out takes
-/// the paper's value).
-fn experiment_arm(e: &Bound<'_, PyAny>) -> PyResult<ArmParams<f64>> {
-    let text: Option<String> = e
-        .extract::<String>()
-        .ok()
-        .filter(|t| t.contains('\n') || t.contains('='));
-    let loaded = match text {
-        Some(t) => fuzzymap_experiment::parse(&t, "<experiment TOML string>", None),
-        None => {
-            let path: std::path::PathBuf = e.extract()?;
-            fuzzymap_experiment::load(Some(&path))
-        }
-    };
-    match loaded {
-        Ok(x) => Ok(x.arm),
-        Err(fuzzymap_experiment::ExperimentError::Read { path, cause }) => {
-            Err(crate::errors::os_error(cause, &path.display().to_string()))
-        }
-        Err(err) => Err(value_error(err.to_string())),
-    }
-}
-
 fn out_vec<'py>(py: Python<'py>, v: Vec2<f64>) -> Bound<'py, PyArray1<f64>> {
     PyArray1::from_slice_bound(py, &v)
 }
@@ -85,7 +61,7 @@ impl PyArm {
     ) -> PyResult<Self> {
         let mut p = match experiment {
             None => ArmParams::table1(),
-            Some(e) => experiment_arm(e)?,
+            Some(e) => crate::experiment::load(e.py(), Some(e))?.experiment.arm,
         };
         if let Some(d) = params {
             for (k, v) in d.iter() {

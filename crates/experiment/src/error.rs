@@ -39,8 +39,14 @@ pub enum ExperimentError {
     /// TOML syntax, an unknown key or a wrong type (key path, line and column in the text).
     #[error("{message}")]
     Toml {
-        /// The description.
+        /// The description (with the key path, line and column when known).
         message: String,
+        /// The key path (`simulation.duration_s`), when known.
+        key: Option<String>,
+        /// 1-based line in the text, when known.
+        line: Option<usize>,
+        /// 1-based column in the text, when known.
+        column: Option<usize>,
     },
     /// An unreadable file.
     #[error("reading {}: {cause}", path.display())]
@@ -83,6 +89,19 @@ pub enum ExperimentError {
     Fis(#[from] FisError),
 }
 
+/// Where an [`ExperimentError`] is ([`ExperimentError::location`]); `None` where unknown.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ErrorLocation<'a> {
+    /// The experiment file, or the source name of a text (`experiments/paper.toml (embedded)`).
+    pub file: Option<&'a str>,
+    /// The key path (`arm.m1`, `simulation.duration_s`).
+    pub key: Option<&'a str>,
+    /// 1-based line in the text.
+    pub line: Option<usize>,
+    /// 1-based column in the text.
+    pub column: Option<usize>,
+}
+
 /// `Result` with [`ExperimentError`].
 pub type Result<T, E = ExperimentError> = core::result::Result<T, E>;
 
@@ -103,6 +122,34 @@ impl ExperimentError {
             key: key.into(),
             value,
             expected: expected.into(),
+        }
+    }
+
+    /// Where the error is, looking through [`ExperimentError::InFile`] and
+    /// [`ExperimentError::Context`]: the file (or source name), the key path, and the 1-based
+    /// line and column in the text (TOML errors only).
+    pub fn location(&self) -> ErrorLocation<'_> {
+        match self {
+            ExperimentError::InFile { file, cause } => ErrorLocation {
+                file: Some(file),
+                ..cause.location()
+            },
+            ExperimentError::Context { cause, .. } => cause.location(),
+            ExperimentError::Invalid { key, .. } | ExperimentError::Budget { key, .. } => {
+                ErrorLocation {
+                    key: Some(key),
+                    ..ErrorLocation::default()
+                }
+            }
+            ExperimentError::Toml {
+                key, line, column, ..
+            } => ErrorLocation {
+                file: None,
+                key: key.as_deref(),
+                line: *line,
+                column: *column,
+            },
+            _ => ErrorLocation::default(),
         }
     }
 

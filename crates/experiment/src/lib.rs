@@ -11,9 +11,10 @@ mod paper;
 mod raw;
 mod raw_mapping;
 mod settings;
+mod summary;
 mod tomlerr;
 
-pub use error::{ExperimentError, Result};
+pub use error::{ErrorLocation, ExperimentError, Result};
 pub use ids::{
     ControllerId, ControllerInfo, Element, Factor, SetupId, SetupInfo, CONTROLLERS, SETUPS,
 };
@@ -22,3 +23,4 @@ pub use maps::{controller, maps_for};
 pub use paper::{
     map_reference, paper_map_error, PaperMapErrors, PaperTracking, PAPER_MAP_ERRORS, PAPER_TRACKING,
 };
+pub use summary::run_summary;

@@ -113,8 +113,17 @@ pub fn parse(text: &str, source: &str, base: Option<&Path>) -> Result<Experiment
         cause: Box::new(cause),
     };
     let raw: RawExperiment = toml::from_str(text).map_err(|e| {
+        let (key, line, column) = match tomlerr::locate(&e, text) {
+            Some((key, line, column)) => {
+                ((!key.is_empty()).then_some(key), Some(line), Some(column))
+            }
+            None => (None, None, None),
+        };
         in_file(ExperimentError::Toml {
             message: tomlerr::describe(&e, text),
+            key,
+            line,
+            column,
         })
     })?;
     validate(raw, source, base).map_err(in_file)

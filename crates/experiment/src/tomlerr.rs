@@ -46,21 +46,21 @@ pub(crate) fn key_path(text: &str, offset: usize) -> String {
     path.join(".")
 }
 
+/// Where a TOML error is: the key path (empty when unknown) and the 1-based line and column.
+pub(crate) fn locate(e: &toml::de::Error, text: &str) -> Option<(String, usize, usize)> {
+    let span = e.span()?;
+    let before = &text[..span.start.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+    Some((key_path(text, span.start), line, col))
+}
+
 /// A one-line description of a TOML error: key path, message, line and column.
 pub(crate) fn describe(e: &toml::de::Error, text: &str) -> String {
     let msg = e.message().trim().replace('\n', " ");
-    match e.span() {
-        Some(span) => {
-            let before = &text[..span.start.min(text.len())];
-            let line = before.matches('\n').count() + 1;
-            let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
-            let key = key_path(text, span.start);
-            if key.is_empty() {
-                format!("{msg} (line {line}, column {col})")
-            } else {
-                format!("`{key}`: {msg} (line {line}, column {col})")
-            }
-        }
+    match locate(e, text) {
+        Some((key, line, col)) if key.is_empty() => format!("{msg} (line {line}, column {col})"),
+        Some((key, line, col)) => format!("`{key}`: {msg} (line {line}, column {col})"),
         None => msg,
     }
 }

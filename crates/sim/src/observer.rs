@@ -32,6 +32,27 @@ pub struct Sample {
     pub tau: Vec2<f64>,
 }
 
+impl Sample {
+    /// The row of [`LOG_COLUMNS`]: `t,q1,q2,qd1,qd2,tau1,tau2,x,y,xd,yd,e` (s, rad, rad/s,
+    /// N m applied, m, m/s, m), as [`CsvLog`] writes it.
+    pub fn log_row(&self) -> [f64; LOG_COLUMNS.len()] {
+        [
+            self.t,
+            self.state.q[0],
+            self.state.q[1],
+            self.state.qd[0],
+            self.state.qd[1],
+            self.tau[0],
+            self.tau[1],
+            self.p[0],
+            self.p[1],
+            self.p_dot[0],
+            self.p_dot[1],
+            self.error_m,
+        ]
+    }
+}
+
 /// Called once per control sample; one provided method, so `()` is the no-op observer.
 pub trait Observer {
     /// Sees sample `s`.
@@ -112,22 +133,8 @@ impl<W: Write> CsvLog<W> {
 
 impl<W: Write> Observer for CsvLog<W> {
     fn on_sample(&mut self, s: &Sample) -> Result<()> {
-        let row = [
-            s.t,
-            s.state.q[0],
-            s.state.q[1],
-            s.state.qd[0],
-            s.state.qd[1],
-            s.tau[0],
-            s.tau[1],
-            s.p[0],
-            s.p[1],
-            s.p_dot[0],
-            s.p_dot[1],
-            s.error_m,
-        ];
         self.writer
-            .write_record(row.iter().map(|v| v.to_string()))?;
+            .write_record(s.log_row().iter().map(|v| v.to_string()))?;
         Ok(())
     }
 }

@@ -8,7 +8,7 @@ mod output;
 mod progress;
 mod runs;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
@@ -162,21 +162,46 @@ fn measure_load(
 /// Runs `fuzzymap reproduce`.
 pub(crate) fn run(args: Args) -> Result<ExitCode> {
     let setup = experiment::load(args.experiment.as_deref())?;
+    let paths = Paths {
+        out: &args.out,
+        experiment: args.experiment.as_deref(),
+        embedded: args.embedded.as_deref(),
+    };
+    reproduce(&setup, &paths, true)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The files of a [`reproduce`] run.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Paths<'a> {
+    /// The output directory (`--out`).
+    pub(crate) out: &'a Path,
+    /// The experiment file `setup` was read from, if any (`--experiment`).
+    pub(crate) experiment: Option<&'a Path>,
+    /// `embedded.json` (`--embedded`).
+    pub(crate) embedded: Option<&'a Path>,
+}
+
+/// Reproduces section 6 with `setup` into `paths.out`; returns `summary.json`. With
+/// `print_tables`, prints the result tables on stdout as `fuzzymap reproduce` does.
+///
+/// # Errors
+/// An unreadable `embedded.json`, an output directory that cannot be claimed or written, a
+/// failed training, simulation or report.
+pub(crate) fn reproduce(
+    setup: &experiment::Experiment,
+    paths: &Paths<'_>,
+    print_tables: bool,
+) -> Result<serde_json::Value> {
     // Read before anything is computed: a bad file fails at once.
-    let embedded_load = args
+    let embedded_load = paths
         .embedded
-        .as_deref()
         .map(EmbeddedFile::read)
         .transpose()?
         .map(|e| crate::embedded::to_report(&e));
-    let inputs: Vec<&std::path::Path> = args
-        .experiment
-        .as_deref()
-        .into_iter()
-        .chain(args.embedded.as_deref())
-        .collect();
-    fuzzymap_output::check_distinct(&[&args.out], &inputs)?;
-    let out_dir = fuzzymap_output::OutputDir::claim(&args.out, "reproduce")?;
+    let inputs: Vec<&Path> = paths.experiment.into_iter().chain(paths.embedded).collect();
+    fuzzymap_output::check_distinct(&[paths.out], &inputs)?;
+    let out_dir = fuzzymap_output::OutputDir::claim(paths.out, "reproduce")?;
     let progress = Progress::new(5);
     let arm = Arm::new(setup.arm)?;
 
@@ -193,17 +218,17 @@ pub(crate) fn run(args: Args) -> Result<ExitCode> {
 
     let keys: Vec<&str> = ControllerId::simulated().map(ControllerId::key).collect();
     progress.step(&format!("simulating {}", keys.join(", ")));
-    let done = simulate_all(&setup, &trained.maps)?;
+    let done = simulate_all(setup, &trained.maps)?;
     progress.done();
 
     progress.step("counting and timing one step of every controller");
     let mut notes = Vec::new();
-    let load = measure_load(&setup, &trained.maps, embedded_load.is_none(), &mut notes);
+    let load = measure_load(setup, &trained.maps, embedded_load.is_none(), &mut notes);
     progress.done();
 
     progress.step("drawing the report");
     let data = report_data(Results {
-        setup: &setup,
+        setup,
         arm: &arm,
         domain: &domain,
         trained: &trained,
@@ -216,7 +241,7 @@ pub(crate) fn run(args: Args) -> Result<ExitCode> {
     })?;
     let report = render(&data)?;
     let out = output::Outputs {
-        setup: &setup,
+        setup,
         maps: &trained.maps,
         mapping: &mapping,
         runs: &done,
@@ -226,9 +251,11 @@ pub(crate) fn run(args: Args) -> Result<ExitCode> {
     progress.done();
     progress.finish();
 
-    output::print(&out, &args.out)?;
+    if print_tables {
+        output::print(&out, paths.out)?;
+    }
     if !mapping.holds() {
         errln!("warning: a section-4 stability precondition fails (see the stability table)");
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(output::summary(&out))
 }

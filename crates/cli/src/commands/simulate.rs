@@ -9,7 +9,6 @@ use anyhow::{Context, Result};
 use fuzzymap_mapping::Progress;
 use fuzzymap_output::OutputDir;
 use fuzzymap_sim::CsvLog;
-use serde_json::{Map, Value};
 
 use fuzzymap_experiment::{self as experiment, ControllerId};
 
@@ -63,28 +62,6 @@ impl Progress for StderrProgress {
     }
 }
 
-/// `summary.json`: the metrics (issue 5's keys, `excl` for the window without the jumps),
-/// the controller, the experiment's source and settings.
-fn summary(
-    kind: ControllerId,
-    exp: &experiment::Experiment,
-    out: &fuzzymap_sim::RunOutput,
-) -> Result<Value> {
-    let mut v = serde_json::to_value(out.metrics)?;
-    let settings: Map<String, Value> = exp
-        .settings
-        .iter()
-        .map(|(k, s)| (k.clone(), Value::String(s.clone())))
-        .collect();
-    if let Some(o) = v.as_object_mut() {
-        o.insert("controller".into(), kind.key().into());
-        o.insert("t_end_s".into(), out.t_end.into());
-        o.insert("experiment_source".into(), exp.source.clone().into());
-        o.insert("experiment".into(), Value::Object(settings));
-    }
-    Ok(v)
-}
-
 /// Runs `fuzzymap simulate`.
 pub(crate) fn run(args: Args) -> Result<ExitCode> {
     let exp = experiment::load(args.experiment.as_deref())?;
@@ -115,7 +92,7 @@ pub(crate) fn run(args: Args) -> Result<ExitCode> {
         .run(&mut *controller, &*exp.trajectory, &mut log)
         .with_context(|| format!("simulating {}", kind.key()))?;
     log.finish()?;
-    let summary = serde_json::to_string_pretty(&summary(kind, &exp, &out)?)? + "\n";
+    let summary = serde_json::to_string_pretty(&experiment::run_summary(kind, &exp, &out)?)? + "\n";
     log_file.finish()?;
     out_dir.write("summary.json", summary.as_bytes())?;
     out_dir.commit()?;

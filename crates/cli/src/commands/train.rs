@@ -45,15 +45,21 @@ pub(crate) struct Experiment {
 
 /// Loads the experiment file, or the paper's embedded one when `None`.
 pub(crate) fn load_experiment(path: Option<&Path>) -> anyhow::Result<Experiment> {
-    let exp = fuzzymap_experiment::load(path)?;
-    let arm = Arm::new(exp.arm)?;
-    // Over the run (bounded by the experiment's budgets), not the trajectory's own length.
-    let positions = exp.path(0.01);
-    Ok(Experiment {
-        arm,
-        mapping: exp.mapping,
-        positions,
-    })
+    Experiment::new(&fuzzymap_experiment::load(path)?)
+}
+
+impl Experiment {
+    /// What `train` and `stability` need of `exp`.
+    pub(crate) fn new(exp: &fuzzymap_experiment::Experiment) -> anyhow::Result<Self> {
+        let arm = Arm::new(exp.arm)?;
+        // Over the run (bounded by the experiment's budgets), not the trajectory's own length.
+        let positions = exp.path(0.01);
+        Ok(Experiment {
+            arm,
+            mapping: exp.mapping.clone(),
+            positions,
+        })
+    }
 }
 
 /// Progress of the training on stderr (an indicatif bar when stderr is a terminal).
@@ -93,42 +99,93 @@ fn write_json(out: &mut OutputDir, rel: &str, value: &serde_json::Value) -> anyh
     Ok(())
 }
 
-/// Runs `fuzzymap train`.
-pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
-    let exp = load_experiment(args.experiment.as_deref())?;
-    let inputs: Vec<&Path> = args.experiment.as_deref().into_iter().collect();
-    fuzzymap_output::check_distinct(&[&args.out], &inputs)?;
-    let mut out = OutputDir::claim(&args.out, "train")?;
-    let progress = bar(args.quiet);
-    let start = Instant::now();
-    let trained = train_all(&exp.arm, &exp.mapping, &progress).context("training the maps")?;
-    let seconds = start.elapsed().as_secs_f64();
-    if let Some(b) = &progress.0 {
-        b.finish_and_clear();
-    }
-    for (rel, text) in trained.maps.fis_files() {
-        out.write(rel, text.as_bytes())?;
-    }
+/// What [`train`] computed: the maps, `mapping.json` and `mapping_details.json`, the tables.
+#[derive(Debug)]
+pub(crate) struct Trained {
+    /// The trained maps and one summary per map.
+    pub(crate) trained: fuzzymap_mapping::TrainedMaps,
+    /// `mapping.json`: errors and margins (read by the library, lib.rs; written by the binary).
+    #[allow(dead_code)]
+    pub(crate) mapping: serde_json::Value,
+    /// `mapping_details.json`, with the training summaries under `training` (as `mapping`).
+    #[allow(dead_code)]
+    pub(crate) details: serde_json::Value,
+    /// Whether every section-4 precondition holds.
+    pub(crate) holds: bool,
+    /// The error, stability and checking tables, as `train` prints them.
+    pub(crate) tables: String,
+}
+
+/// Trains the maps of `exp` and, with `out`, writes them there (DIR/SETUP/ELEMENT.fis,
+/// DIR/mapping.json, DIR/mapping_details.json, committed together); `inputs` are the files
+/// read (the output may not be one of them).
+///
+/// # Errors
+/// An output directory that cannot be claimed or written, a training failure.
+pub(crate) fn train(
+    exp: &Experiment,
+    inputs: &[&Path],
+    out: Option<&Path>,
+    progress: &dyn fuzzymap_mapping::Progress,
+) -> anyhow::Result<Trained> {
+    let out_dir = match out {
+        Some(dir) => {
+            fuzzymap_output::check_distinct(&[dir], inputs)?;
+            Some(OutputDir::claim(dir, "train")?)
+        }
+        None => None,
+    };
+    let trained = train_all(&exp.arm, &exp.mapping, progress).context("training the maps")?;
     let domain = Domain::new(&exp.mapping.domain);
     let report = MappingReport::compute(&exp.arm, &domain, &trained.maps, Some(&exp.positions))?;
-    write_json(&mut out, "mapping.json", &report.to_json())?;
     let mut details = report.details_json();
     if let serde_json::Value::Object(o) = &mut details {
         o.insert("training".into(), training_json(&trained.summaries));
     }
-    write_json(&mut out, "mapping_details.json", &details)?;
-    out.commit()?;
+    let mapping = report.to_json();
+    if let Some(mut dir) = out_dir {
+        for (rel, text) in trained.maps.fis_files() {
+            dir.write(rel, text.as_bytes())?;
+        }
+        write_json(&mut dir, "mapping.json", &mapping)?;
+        write_json(&mut dir, "mapping_details.json", &details)?;
+        dir.commit()?;
+    }
+    let tables = format!(
+        "{}\n{}\n{}",
+        report.error_tables(&map_reference),
+        report.stability_table(),
+        checking_table(&trained.summaries)
+    );
+    Ok(Trained {
+        holds: report.holds(),
+        trained,
+        mapping,
+        details,
+        tables,
+    })
+}
+
+/// Runs `fuzzymap train`.
+pub(crate) fn run(args: Args) -> anyhow::Result<ExitCode> {
+    let exp = load_experiment(args.experiment.as_deref())?;
+    let inputs: Vec<&Path> = args.experiment.as_deref().into_iter().collect();
+    let progress = bar(args.quiet);
+    let start = Instant::now();
+    let result = train(&exp, &inputs, Some(&args.out), &progress)?;
+    let seconds = start.elapsed().as_secs_f64();
+    if let Some(b) = &progress.0 {
+        b.finish_and_clear();
+    }
     if !args.quiet {
-        outln!("{}", report.error_tables(&map_reference));
-        outln!("{}", report.stability_table());
-        outln!("{}", checking_table(&trained.summaries));
+        outln!("{}", result.tables);
         outln!(
             "trained {} maps in {seconds:.2} s; wrote {}",
-            trained.summaries.len(),
+            result.trained.summaries.len(),
             args.out.display()
         );
     }
-    if !report.holds() {
+    if !result.holds {
         errln!("warning: a stability precondition of section 4 fails (see the table)");
     }
     Ok(ExitCode::SUCCESS)
