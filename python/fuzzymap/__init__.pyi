@@ -1,7 +1,7 @@
 """Type stubs of fuzzymap (see the docstrings for the MATLAB equivalents)."""
 
 from os import PathLike
-from typing import Callable, Dict, Iterator, Literal, Optional, Sequence, Union
+from typing import Any, Callable, Dict, Iterator, Literal, Optional, Sequence, Tuple, TypedDict, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -13,6 +13,18 @@ _NoFire = Literal["midpoint", "nan", "error"]
 _MfType = Literal["gbellmf", "gaussmf", "trimf", "trapmf"]
 _Output = Literal["linear", "constant"]
 _F64 = npt.NDArray[np.float64]
+
+_Experiment = Union[str, PathLike[str], None]
+_Controller = Literal["pd", "mbt", "fmt_accurate", "fmt_lowcost", "fmt_structured", "full"]
+
+LOG_COLUMNS: Tuple[str, ...]
+CONTROLLERS: Tuple[str, ...]
+
+class ExperimentError(ValueError):
+    path: Optional[str]
+    key: Optional[str]
+    line: Optional[int]
+    column: Optional[int]
 
 class FisError(ValueError):
     line: Optional[int]
@@ -78,7 +90,7 @@ def anfis(
 ) -> AnfisResult: ...
 
 class Arm:
-    def __init__(self, experiment: Optional[Union[str, PathLike[str]]] = None, **params: Union[float, str]) -> None: ...
+    def __init__(self, experiment: _Experiment = None, **params: Union[float, str]) -> None: ...
     @property
     def params(self) -> Dict[str, Union[float, str]]: ...
     def fk(self, q: npt.ArrayLike) -> _F64: ...
@@ -89,3 +101,22 @@ class Arm:
     def coriolis(self, q: npt.ArrayLike, qd: npt.ArrayLike) -> _F64: ...
     def friction(self, qd: Optional[npt.ArrayLike] = None) -> _F64: ...
     def forward_dynamics(self, q: npt.ArrayLike, qd: npt.ArrayLike, tau: npt.ArrayLike) -> _F64: ...
+
+class SimulateResult(TypedDict):
+    metrics: Dict[str, Any]
+    log: Dict[str, _F64]
+
+class TrainResult(TypedDict):
+    maps: Dict[str, Dict[str, Fis]]
+    mapping: Dict[str, Any]
+    details: Dict[str, Any]
+    holds: bool
+    tables: str
+
+def simulate(
+    controller: _Controller, experiment: _Experiment = None, maps: Optional[_Path] = None
+) -> SimulateResult: ...
+def train_maps(experiment: _Experiment = None, out: Optional[_Path] = None) -> TrainResult: ...
+def reproduce(
+    out: _Path = "out", experiment: _Experiment = None, embedded: Optional[_Path] = None
+) -> Dict[str, Any]: ...

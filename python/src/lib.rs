@@ -31,6 +31,14 @@ fn _fuzzymap(m: &Bound<'_, PyModule>) -> PyResult<()> {
         "ExperimentError",
         py.get_type_bound::<experiment::ExperimentError>(),
     )?;
+    m.add(
+        "LOG_COLUMNS",
+        pyo3::types::PyTuple::new_bound(py, fuzzymap_sim::LOG_COLUMNS),
+    )?;
+    m.add(
+        "CONTROLLERS",
+        pyo3::types::PyTuple::new_bound(py, run::simulated_keys()),
+    )?;
     m.add_function(wrap_pyfunction!(run::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(run::train_maps, m)?)?;
     m.add_function(wrap_pyfunction!(run::reproduce, m)?)?;

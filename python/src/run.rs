@@ -31,13 +31,18 @@ fn to_python<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py,
     py.import_bound("json")?.call_method1("loads", (text,))
 }
 
-/// The simulated controller of key `key`.
-fn controller_id(key: &str) -> PyResult<ControllerId> {
-    let keys: Vec<&str> = experiment::CONTROLLERS
+/// The keys of the controllers `simulate` runs, in the report's order.
+pub(crate) fn simulated_keys() -> Vec<&'static str> {
+    experiment::CONTROLLERS
         .iter()
         .filter(|c| c.simulated)
         .map(|c| c.key)
-        .collect();
+        .collect()
+}
+
+/// The simulated controller of key `key`.
+fn controller_id(key: &str) -> PyResult<ControllerId> {
+    let keys = simulated_keys();
     match key.parse::<ControllerId>() {
         Ok(id) if keys.contains(&id.key()) => Ok(id),
         _ => Err(value_error(format!(
