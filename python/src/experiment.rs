@@ -81,6 +81,25 @@ fn strerror(e: &std::io::Error) -> String {
     }
 }
 
+/// The I/O message of a map directory that could not be read, inside `e`.
+fn mapping_io(e: &RsExperimentError) -> Option<&str> {
+    match e {
+        RsExperimentError::Mapping(fuzzymap_mapping::MappingError::Io { message, .. }) => {
+            Some(message)
+        }
+        RsExperimentError::InFile { cause, .. } | RsExperimentError::Context { cause, .. } => {
+            mapping_io(cause)
+        }
+        _ => None,
+    }
+}
+
+/// The errno of a message that ends in Rust's " (os error N)".
+fn os_error_code(message: &str) -> Option<i32> {
+    let tail = message.rsplit_once("(os error ")?.1;
+    tail.strip_suffix(')')?.parse().ok()
+}
+
 /// The unreadable file inside `e`, if that is what it is.
 fn read_error(e: &RsExperimentError) -> Option<(&std::path::Path, &std::io::Error)> {
     match e {
@@ -130,6 +149,9 @@ pub(crate) fn run_error(py: Python<'_>, e: &anyhow::Error) -> PyErr {
     let message = chain_text(e);
     for cause in e.chain() {
         if let Some(x) = cause.downcast_ref::<RsExperimentError>() {
+            if let Some(m) = mapping_io(x) {
+                return io_error(message, os_error_code(m), None);
+            }
             if let Some((path, io)) = read_error(x) {
                 return io_error(message, io.raw_os_error(), Some(path.display().to_string()));
             }

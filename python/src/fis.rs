@@ -1,6 +1,8 @@
 //! `Fis`, `readfis`, `writefis`, `evalfis`: the MATLAB-compatible Sugeno engine.
 
-use fuzzymap_fis::{read_fis, write_fis, Evaluator, Fis, NoFirePolicy};
+use fuzzymap_fis::{
+    read_fis, write_fis, BatchEvaluator, Evaluator, Fis, MembershipFn, NoFirePolicy, BATCH_ROWS,
+};
 use numpy::ndarray::{s, Array2, ArrayView2, Axis, Ix1};
 use numpy::{IntoPyArray, PyArray2, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
@@ -16,13 +18,27 @@ use crate::errors::{fis_build_error, fis_error, os_error, value_error};
 #[derive(Debug)]
 pub(crate) struct PyFis {
     pub(crate) evaluator: Evaluator<f64>,
+    /// The column-batched evaluator, for systems of bell and Gaussian MFs only (the trimf
+    /// grids' compiled kernels are faster row by row).
+    batch: Option<BatchEvaluator<f64>>,
+}
+
+/// Whether `fis` is evaluated in column batches: every MF a bell or a Gaussian.
+fn batched(fis: &Fis<f64>) -> bool {
+    fis.inputs
+        .iter()
+        .flat_map(|v| &v.terms)
+        .all(|t| matches!(t.mf, MembershipFn::Gbellmf(_) | MembershipFn::Gaussmf(_)))
 }
 
 impl PyFis {
     /// Validates and compiles `fis`.
     pub(crate) fn build(py: Python<'_>, fis: Fis<f64>) -> PyResult<Self> {
         let evaluator = Evaluator::new(fis).map_err(|e| fis_build_error(py, &e))?;
-        Ok(Self { evaluator })
+        let batch = batched(evaluator.fis())
+            .then(|| BatchEvaluator::new(evaluator.fis()))
+            .flatten();
+        Ok(Self { evaluator, batch })
     }
 
     fn fis(&self) -> &Fis<f64> {
@@ -186,15 +202,46 @@ fn policy(no_fire: &str) -> PyResult<NoFirePolicy> {
     }
 }
 
-/// Evaluates every row of `x` into `out` (n × num_outputs, row-major). The row is read in
-/// place when the array's rows are contiguous, else gathered into one reused buffer.
-fn eval_rows(
-    ev: &Evaluator<f64>,
+/// Evaluates every row of `x` into `out` (n × num_outputs, row-major) in blocks of
+/// [`BATCH_ROWS`] rows gathered column by column.
+fn eval_batches(
+    b: &BatchEvaluator<f64>,
     x: ArrayView2<'_, f64>,
     out: &mut [f64],
     policy: NoFirePolicy,
     first_row: usize,
 ) -> Result<(), String> {
+    let m = b.num_outputs();
+    let mut cols = vec![0.0; x.ncols() * BATCH_ROWS];
+    for (c, (block, y)) in x
+        .axis_chunks_iter(Axis(0), BATCH_ROWS)
+        .zip(out.chunks_mut(BATCH_ROWS * m.max(1)))
+        .enumerate()
+    {
+        for (i, col) in block.axis_iter(Axis(1)).enumerate() {
+            for (dst, v) in cols[i * BATCH_ROWS..].iter_mut().zip(col.iter()) {
+                *dst = *v;
+            }
+        }
+        b.evaluate_block(&cols, block.nrows(), y, policy)
+            .map_err(|(r, e)| format!("row {}: {e}", first_row + c * BATCH_ROWS + r))?;
+    }
+    Ok(())
+}
+
+/// Evaluates every row of `x` into `out` (n × num_outputs, row-major). The row is read in
+/// place when the array's rows are contiguous, else gathered into one reused buffer.
+fn eval_rows(
+    fis: &PyFis,
+    x: ArrayView2<'_, f64>,
+    out: &mut [f64],
+    policy: NoFirePolicy,
+    first_row: usize,
+) -> Result<(), String> {
+    if let Some(b) = &fis.batch {
+        return eval_batches(b, x, out, policy, first_row);
+    }
+    let ev = &fis.evaluator;
     let m = ev.num_outputs();
     let mut buf = vec![0.0; x.ncols()];
     for (k, (row, y)) in x
@@ -223,13 +270,13 @@ const CHUNK_ROWS: usize = 8192;
 /// [`eval_rows`] over blocks of [`CHUNK_ROWS`] rows on rayon's pool; the error reported is
 /// that of the first failing row.
 fn eval_rows_parallel(
-    ev: &Evaluator<f64>,
+    ev: &PyFis,
     x: ArrayView2<'_, f64>,
     out: &mut [f64],
     policy: NoFirePolicy,
 ) -> Result<(), String> {
     let n = x.nrows();
-    let m = ev.num_outputs();
+    let m = ev.evaluator.num_outputs();
     if n < 2 * CHUNK_ROWS || m == 0 {
         return eval_rows(ev, x, out, policy, 0);
     }
@@ -298,11 +345,10 @@ fn eval_array<'py>(
     }
     let m = fis.num_outputs();
     let n = view2.nrows();
-    let ev = &fis.evaluator;
     // The rows are read while other Python threads run: the GIL is released.
     let result = py.allow_threads(move || {
         let mut out = vec![0.0; n * m];
-        eval_rows_parallel(ev, view2, &mut out, policy).map(|()| out)
+        eval_rows_parallel(fis, view2, &mut out, policy).map(|()| out)
     });
     let out = result.map_err(value_error)?;
     Array2::from_shape_vec((n, m), out)

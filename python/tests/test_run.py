@@ -158,8 +158,8 @@ def test_missing_experiment_file_is_file_not_found():
     assert e.value.filename == "no/such/experiment.toml"
 
 
-def test_missing_maps_directory_is_an_os_error(tmp_path):
-    with pytest.raises(OSError):
+def test_missing_maps_directory_is_file_not_found(tmp_path):
+    with pytest.raises(FileNotFoundError, match="loading the maps"):
         fuzzymap.simulate("fmt_lowcost", experiment=SHORT, maps=tmp_path / "none")
 
 

@@ -3,6 +3,7 @@
 mod issue_10_inputs;
 mod issue_11_budgets;
 mod issue_11_ignored_settings;
+mod error_location;
 mod load;
 mod mapping_section;
 mod tables;

@@ -7,6 +7,7 @@ extern crate alloc;
 extern crate std;
 
 mod baked;
+mod batch;
 mod compiled;
 mod error;
 mod eval;
@@ -25,6 +26,7 @@ pub use baked::{
     BakedConsequent, BakedData, BakedDenseMf, BakedFis, BakedGrid, BakedMap, FastPath, GridInput,
     GridPiece, KernelLine, OneKernel, PieceEdge, StaticMap, TwoKernel,
 };
+pub use batch::{BatchEvaluator, BATCH_ROWS};
 pub use compiled::{CompiledGrid, MAX_ACTIVE, MAX_GRID_INPUTS};
 pub use error::{FisError, Result, Var};
 pub use eval::{Firing, NoFirePolicy};

@@ -3,6 +3,7 @@
 mod baked;
 mod baked_alloc;
 mod baked_fixtures;
+mod batch;
 mod conformance;
 mod export_c;
 mod properties;
