@@ -233,6 +233,17 @@ impl<R: Real> BatchEvaluator<R> {
 /// per-row dispatch), the others through [`MembershipFn::eval`].
 fn column<R: Real>(mf: &MembershipFn<R>, x: &[R], d: &mut [R]) {
     match *mf {
+        // b = 1 or 2 (genfis1's default): `gbellmf`'s t^b is t or t·t there (its `powi`), with
+        // no branch, so the loop vectorises.
+        MembershipFn::Gbellmf([a, b, c]) if b == R::ONE || b == R::from_f64(2.0) => {
+            let square = b != R::ONE;
+            for (dr, &xr) in d.iter_mut().zip(x) {
+                let u = (xr - c) / a;
+                let t = u * u;
+                let p = if square { t * t } else { t };
+                *dr = R::ONE / (R::ONE + p);
+            }
+        }
         MembershipFn::Gbellmf([a, b, c]) => {
             for (dr, &xr) in d.iter_mut().zip(x) {
                 *dr = gbellmf(xr, a, b, c);
