@@ -122,10 +122,14 @@ impl PyFis {
         ranges(py, self.fis().outputs.iter().map(|v| v.range))
     }
 
-    /// `"compiled"` (grid fast path) or `"general"`.
+    /// `"batch"` (column batches: bell and Gaussian MFs), `"compiled"` (grid fast path) or
+    /// `"general"`: how ``evalfis`` evaluates arrays of rows.
     #[getter]
     fn evaluator(&self) -> &'static str {
-        self.evaluator.path().as_str()
+        match self.batch {
+            Some(_) => "batch",
+            None => self.evaluator.path().as_str(),
+        }
     }
 
     /// ``evalfis(self, X, no_fire)`` (MATLAB: ``evalfis(fis, X)``).
@@ -361,7 +365,10 @@ fn eval_array<'py>(
 /// X is array-like of shape ``(n, num_inputs)`` (a 1-D X is one row); float64 arrays in C or
 /// Fortran order are read in place, other inputs are converted once with ``numpy.asarray``.
 /// Returns a float64 array of shape ``(n, num_outputs)``, as MATLAB does. The loop runs in
-/// Rust with the GIL released (from 16,384 rows on, in blocks on all cores). Inputs are not clamped to the ranges (MATLAB semantics).
+/// Rust with the GIL released (from 16,384 rows on, in blocks on all cores); systems whose MFs are
+/// all bells or Gaussians are evaluated in column batches of 128 rows (fuzzymap-fis's
+/// ``BatchEvaluator``: MATLAB's formulas in MATLAB's order, as ``Fis::evaluate``). Inputs are not
+/// clamped to the ranges (MATLAB semantics).
 ///
 /// ``no_fire`` chooses the output when no rule fires: ``"midpoint"`` (MATLAB: the middle of
 /// each output's range), ``"nan"`` (fuzzylite), or ``"error"`` (raises ``ValueError`` naming

@@ -158,3 +158,16 @@ def test_no_fire_error_names_the_first_failing_row_of_a_large_batch():
         fuzzymap.evalfis(fis, big, no_fire="error")
     y = fuzzymap.evalfis(fis, big, no_fire="nan")
     assert np.isnan(y[[20_001, 41_000], 0]).all() and np.isnan(y[:, 0]).sum() == 2
+
+
+def test_bell_and_gaussian_systems_are_evaluated_in_column_batches():
+    """The batch path: every conformance row through it to 1e-12 is in test_conformance; here,
+    which systems take it, and that a strided (non-contiguous) array gives the same outputs."""
+    gbell = fuzzymap.readfis(CONFORMANCE / "t03_2in_33_gbell_linear.fis")
+    gauss = fuzzymap.readfis(CONFORMANCE / "t04_2in_23_gauss_linear.fis")
+    trimf = fuzzymap.readfis(CONFORMANCE / "t02_2in_32_trimf_const.fis")
+    assert (gbell.evaluator, gauss.evaluator, trimf.evaluator) == ("batch", "batch", "compiled")
+    x = np.random.default_rng(5).uniform(-1, 5, size=(1000, 4))
+    strided = x[:, ::2]
+    np.testing.assert_array_equal(gbell(strided), gbell(np.ascontiguousarray(strided)))
+    np.testing.assert_array_equal(gbell(strided[:7]), gbell(strided)[:7])

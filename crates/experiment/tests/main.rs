@@ -1,9 +1,9 @@
 //! Integration tests of fuzzymap-experiment (one binary, STYLE.md convention 10).
 
+mod error_location;
 mod issue_10_inputs;
 mod issue_11_budgets;
 mod issue_11_ignored_settings;
-mod error_location;
 mod load;
 mod mapping_section;
 mod tables;

@@ -175,12 +175,12 @@ impl<R: Real> BatchEvaluator<R> {
                     w[..rows].copy_from_slice(col);
                 } else {
                     for (wr, &mu) in w[..rows].iter_mut().zip(col) {
-                        *wr = *wr * mu;
+                        *wr *= mu;
                     }
                 }
             }
             for wr in &mut w[..rows] {
-                *wr = *wr * rule.weight;
+                *wr *= rule.weight;
             }
             for (dr, &wr) in den[..rows].iter_mut().zip(&w[..rows]) {
                 *dr += wr;
@@ -224,7 +224,7 @@ impl<R: Real> BatchEvaluator<R> {
         }
         let r = p[self.num_inputs];
         for zr in z.iter_mut() {
-            *zr = *zr + r;
+            *zr += r;
         }
     }
 }
