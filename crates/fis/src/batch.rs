@@ -1,6 +1,6 @@
 //! Column-batched evaluation: many rows at once, one membership function over a whole column
 //! of inputs at a time, so the degrees, the rule products and the sums run in tight loops
-//! over [`BATCH_ROWS`] rows that the compiler vectorises (the bell and Gaussian MFs, whose per-row
+//! over [`BATCH_ROWS`] rows that the compiler can vectorise (the bell and Gaussian MFs, whose per-row
 //! cost dominates [`crate::Evaluator`] on dense grids).
 //!
 //! Method: for a block of rows held column by column (`cols[i·BATCH_ROWS + r]` is input i of row
