@@ -1,5 +1,6 @@
 //! Integration tests of fuzzymap-experiment (one binary, STYLE.md convention 10).
 
+mod error_location;
 mod issue_10_inputs;
 mod issue_11_budgets;
 mod issue_11_ignored_settings;
