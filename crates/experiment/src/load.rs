@@ -57,6 +57,9 @@ pub struct Experiment {
     pub sim: Simulator,
     /// The desired trajectory.
     pub trajectory: Box<dyn Trajectory + Sync>,
+    /// The trajectory in one line, from its settings (`circle about [0.3, 0.2] m, radius
+    /// 0.05 m, period 4 s`); its family is `trajectory.kind()`.
+    pub trajectory_description: String,
     /// The run length, s (`simulation.duration_s`, else the trajectory's).
     pub duration_s: f64,
     /// The fuzzy maps' configuration (section 5).
@@ -511,6 +514,7 @@ fn validate(raw: RawExperiment, source: &str, base: Option<&Path>) -> Result<Exp
         no_fire: no_fire(c.no_fire),
         sim,
         trajectory,
+        trajectory_description: traj_text,
         duration_s: duration,
         mapping,
         settings,

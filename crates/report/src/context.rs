@@ -3,6 +3,7 @@
 //! numbers. All plain data, filled by `fuzzymap reproduce` from the experiment it ran, so that
 //! every caption and finding is computed, never assumed.
 
+use fuzzymap_sim::TrajectoryKind;
 use serde::Serialize;
 
 /// The experiment a report describes (everything but the results).
@@ -56,28 +57,6 @@ pub struct DomainFacts {
     pub reach_m: f64,
 }
 
-/// Which trajectory the experiment uses.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
-#[non_exhaustive]
-pub enum TrajectoryKind {
-    /// Eq. 19 of the paper, as printed.
-    #[default]
-    Eq19,
-    /// A circle at constant speed.
-    Circle,
-    /// A straight line with a quintic time law.
-    Line,
-    /// A spline through waypoints.
-    Waypoints,
-}
-
-impl TrajectoryKind {
-    /// Is this the paper's trajectory?
-    pub fn is_papers(self) -> bool {
-        self == TrajectoryKind::Eq19
-    }
-}
-
 /// One discontinuity of the desired trajectory.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct Jump {
@@ -93,7 +72,7 @@ pub struct Jump {
 /// trajectory the simulator ran (not typed in).
 #[derive(Debug, Clone, Default, Serialize)]
 pub struct TrajectoryFacts {
-    /// Which trajectory.
+    /// Which trajectory (the simulator's trajectory's [`fuzzymap_sim::Trajectory::kind`]).
     pub kind: TrajectoryKind,
     /// One line, e.g. `Eq. 19 as printed` or `circle about [0.3, 0.2] m, radius 0.05 m`.
     pub description: String,

@@ -1,6 +1,7 @@
 //! The plain data a report is drawn from. `fuzzymap reproduce` fills it from the mapping and
 //! simulation results; tests fill it with synthetic numbers.
 
+use fuzzymap_sim::WindowMetrics;
 use serde::Serialize;
 
 use crate::context::{ControllerRole, PaperTracking, ReportContext};
@@ -56,7 +57,7 @@ pub struct ControllerRun {
     pub paper: Option<PaperTracking>,
     /// The logged time series (full length; the figures downsample it).
     pub series: TimeSeries,
-    /// Metrics over the whole run.
+    /// Metrics over the whole run (the simulator's, as in `summary.json`).
     pub whole: WindowMetrics,
     /// Metrics without the 0.5 s after each jump of the desired trajectory.
     pub excl: WindowMetrics,
@@ -82,22 +83,6 @@ pub struct TimeSeries {
     pub tau1: Vec<f64>,
     /// Joint torque τ2 held over [t_k, t_k + Ts) (N m).
     pub tau2: Vec<f64>,
-}
-
-/// Tracking metrics of one window of one run (`spec/experiment.md`, "Simulation and metrics").
-/// The field names are those of `summary.json`.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
-pub struct WindowMetrics {
-    /// RMS of e_k, the paper's "quadratic error" (m).
-    pub rms_error_m: f64,
-    /// Population variance of e_k (m²).
-    pub variance_m2: f64,
-    /// Maximum of e_k (m).
-    pub max_error_m: f64,
-    /// RMS torque of joints 1 and 2 (N m).
-    pub rms_torque_nm: [f64; 2],
-    /// Peak absolute torque of joints 1 and 2 (N m).
-    pub peak_torque_nm: [f64; 2],
 }
 
 /// The mapping-error table of one map setup (Tables 3–5 of the paper).

@@ -14,11 +14,11 @@ mod text;
 
 pub use context::{
     ControllerRole, DomainFacts, GainFacts, Jump, MapMatrices, PaperTracking, PlantFacts,
-    ReportContext, SetupFacts, TrajectoryFacts, TrajectoryKind,
+    ReportContext, SetupFacts, TrajectoryFacts,
 };
 pub use data::{
     ArmPose, ControllerRun, LoadRow, LoadTable, MapRow, MapSurfaces, MapTable, ReportData,
-    StabilityRow, Surface, TimeSeries, TrajectoryFigure, WindowMetrics,
+    StabilityRow, Surface, TimeSeries, TrajectoryFigure,
 };
 pub use embedded::{EmbeddedCore, EmbeddedLoad, EmbeddedLoadRow, EmbeddedRole};
 pub use error::{ReportError, Result};

@@ -162,7 +162,8 @@ pub(crate) fn with_role(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::context::{Jump, TrajectoryKind};
+    use crate::context::Jump;
+    use fuzzymap_sim::TrajectoryKind;
 
     #[test]
     fn three_significant_digits() {

@@ -3,10 +3,11 @@
 
 use fuzzymap_report::{
     render, ControllerRole, EmbeddedCore, EmbeddedLoad, EmbeddedLoadRow, EmbeddedRole, LoadRow,
-    LoadTable, ReportData, ReportError, TrajectoryKind,
+    LoadTable, ReportData, ReportError,
 };
 
 use crate::synthetic;
+use fuzzymap_sim::TrajectoryKind;
 
 /// Every caption and finding, as one text.
 fn prose(d: &ReportData) -> String {

@@ -18,5 +18,5 @@ pub use plant::{CoulombModel, Plant, PlantScales};
 pub use rng::NormalRng;
 pub use sensor::{Noise, SensorConfig, VelocitySource};
 pub use sim::{InitialState, RunOutput, SimConfig, Simulator};
-pub use trajectory::{check_trajectory, Circle, Eq19, Line, Trajectory};
+pub use trajectory::{check_trajectory, Circle, Eq19, Line, Trajectory, TrajectoryKind};
 pub use waypoints::Waypoints;

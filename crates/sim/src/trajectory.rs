@@ -21,6 +21,35 @@ pub trait Trajectory {
     fn jump_times(&self) -> Vec<f64> {
         Vec::new()
     }
+    /// Which family of trajectory this is (for reports). Default: [`TrajectoryKind::Custom`].
+    fn kind(&self) -> TrajectoryKind {
+        TrajectoryKind::Custom
+    }
+}
+
+/// The family of a desired trajectory: what a report may say about it (Eq. 19's facts hold for
+/// [`TrajectoryKind::Eq19`] only).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, serde::Serialize)]
+#[non_exhaustive]
+pub enum TrajectoryKind {
+    /// Eq. 19 of the paper, as printed ([`Eq19`]).
+    #[default]
+    Eq19,
+    /// A circle at constant speed ([`Circle`]).
+    Circle,
+    /// A straight line with a quintic time law ([`Line`]).
+    Line,
+    /// A clamped cubic spline through waypoints ([`crate::Waypoints`]).
+    Waypoints,
+    /// Any other implementation of [`Trajectory`].
+    Custom,
+}
+
+impl TrajectoryKind {
+    /// Is this the paper's trajectory (Eq. 19)?
+    pub fn is_papers(self) -> bool {
+        self == TrajectoryKind::Eq19
+    }
 }
 
 impl<T: Trajectory + ?Sized> Trajectory for &T {
@@ -33,6 +62,9 @@ impl<T: Trajectory + ?Sized> Trajectory for &T {
     fn jump_times(&self) -> Vec<f64> {
         (**self).jump_times()
     }
+    fn kind(&self) -> TrajectoryKind {
+        (**self).kind()
+    }
 }
 
 impl<T: Trajectory + ?Sized> Trajectory for Box<T> {
@@ -44,6 +76,9 @@ impl<T: Trajectory + ?Sized> Trajectory for Box<T> {
     }
     fn jump_times(&self) -> Vec<f64> {
         (**self).jump_times()
+    }
+    fn kind(&self) -> TrajectoryKind {
+        (**self).kind()
     }
 }
 
@@ -149,6 +184,9 @@ impl Default for Eq19 {
 }
 
 impl Trajectory for Eq19 {
+    fn kind(&self) -> TrajectoryKind {
+        TrajectoryKind::Eq19
+    }
     fn reference(&self, t: f64) -> TaskReference<f64> {
         if t <= Self::SWITCH_S {
             Self::branch(t)
@@ -222,6 +260,9 @@ impl Circle {
 }
 
 impl Trajectory for Circle {
+    fn kind(&self) -> TrajectoryKind {
+        TrajectoryKind::Circle
+    }
     fn reference(&self, t: f64) -> TaskReference<f64> {
         let (s, c) = (self.omega * t + self.phase).sin_cos();
         let (r, w) = (self.radius, self.omega);
@@ -281,6 +322,9 @@ impl Line {
 }
 
 impl Trajectory for Line {
+    fn kind(&self) -> TrajectoryKind {
+        TrajectoryKind::Line
+    }
     fn reference(&self, t: f64) -> TaskReference<f64> {
         let tm = self.move_time;
         let tau = (t / tm).clamp(0.0, 1.0);

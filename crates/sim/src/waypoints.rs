@@ -181,6 +181,9 @@ fn clamped_second_derivatives(t: &[f64], y: &[f64]) -> Vec<f64> {
 }
 
 impl Trajectory for Waypoints {
+    fn kind(&self) -> crate::TrajectoryKind {
+        crate::TrajectoryKind::Waypoints
+    }
     fn reference(&self, t: f64) -> TaskReference<f64> {
         let (x, xd, xdd) = self.eval_axis(0, t);
         let (y, yd, ydd) = self.eval_axis(1, t);

@@ -4,9 +4,9 @@
 use fuzzymap_report::{
     ArmPose, ControllerRole, ControllerRun, DomainFacts, GainFacts, Jump, MapMatrices, MapRow,
     MapSurfaces, MapTable, PaperTracking, PlantFacts, ReportContext, ReportData, SetupFacts,
-    StabilityRow, Surface, TimeSeries, TrajectoryFacts, TrajectoryFigure, TrajectoryKind,
-    WindowMetrics,
+    StabilityRow, Surface, TimeSeries, TrajectoryFacts, TrajectoryFigure,
 };
+use fuzzymap_sim::{TrajectoryKind, WindowMetrics};
 
 /// Made-up "paper" numbers (RMS m, variance m²), distinct from the real ones so that a test
 /// finding them in the report shows they came from the data.
@@ -122,6 +122,9 @@ fn metrics(e: &[f64], tau1: &[f64], tau2: &[f64]) -> WindowMetrics {
         max_error_m: peak(e),
         rms_torque_nm: [rms(tau1), rms(tau2)],
         peak_torque_nm: [peak(tau1), peak(tau2)],
+        mean_error_m: mean,
+        samples: e.len(),
+        ..WindowMetrics::default()
     }
 }
 

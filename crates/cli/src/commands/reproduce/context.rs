@@ -8,7 +8,7 @@ use fuzzymap_experiment::{map_reference, paper_map_error, ControllerId, Experime
 use fuzzymap_mapping::{MapSet, Matrix};
 use fuzzymap_report::{
     ControllerRole, DomainFacts, GainFacts, Jump, MapMatrices, MapTable, PaperTracking, PlantFacts,
-    ReportContext, SetupFacts, TrajectoryFacts, TrajectoryKind,
+    ReportContext, SetupFacts, TrajectoryFacts,
 };
 use fuzzymap_sim::{InitialState, Simulator, Trajectory, VelocitySource};
 
@@ -57,37 +57,12 @@ pub(super) fn annotate_maps(tables: &mut [MapTable]) {
     }
 }
 
-fn trajectory_kind(description: &str) -> TrajectoryKind {
-    if description.starts_with("circle") {
-        TrajectoryKind::Circle
-    } else if description.starts_with("line") {
-        TrajectoryKind::Line
-    } else if description.starts_with("waypoints") {
-        TrajectoryKind::Waypoints
-    } else {
-        TrajectoryKind::Eq19
-    }
-}
-
 fn norm(v: [f64; 2]) -> f64 {
     v[0].hypot(v[1])
 }
 
 fn trajectory_facts(exp: &Experiment) -> TrajectoryFacts {
     let t: &dyn Trajectory = &*exp.trajectory;
-    // The trajectory's one-line description, as the experiment's settings give it
-    // ("<description>, <duration> s; jumps at [...] s").
-    let text = exp
-        .settings
-        .iter()
-        .find(|(k, _)| k == "trajectory")
-        .map_or("", |(_, v)| v.as_str());
-    let description = text
-        .rsplit_once("; jumps")
-        .map_or(text, |(a, _)| a)
-        .rsplit_once(", ")
-        .map_or(text, |(a, _)| a)
-        .to_owned();
     let c = exp.sim.config();
     let starts_at_rest = match c.initial {
         InitialState::RestAtReference => true,
@@ -107,8 +82,8 @@ fn trajectory_facts(exp: &Experiment) -> TrajectoryFacts {
         })
         .collect();
     TrajectoryFacts {
-        kind: trajectory_kind(&description),
-        description,
+        kind: t.kind(),
+        description: exp.trajectory_description.clone(),
         starts_at_rest,
         start_speed_m_s: norm(t.reference(0.0).v),
         jumps,

@@ -5,7 +5,7 @@ use anyhow::{Context, Result};
 use fuzzymap_arm::Arm;
 use fuzzymap_control::Controller;
 use fuzzymap_experiment::ControllerId;
-use fuzzymap_report::{ArmPose, ControllerRun, TimeSeries, WindowMetrics};
+use fuzzymap_report::{ArmPose, ControllerRun, TimeSeries};
 use fuzzymap_sim::{CsvLog, Recording, RunOutput, Simulator, Trajectory};
 
 /// One finished run.
@@ -48,16 +48,6 @@ pub(super) fn simulate(
     })
 }
 
-fn window(w: &fuzzymap_sim::WindowMetrics) -> WindowMetrics {
-    WindowMetrics {
-        rms_error_m: w.rms_error_m,
-        variance_m2: w.variance_m2,
-        max_error_m: w.max_error_m,
-        rms_torque_nm: w.rms_torque_nm,
-        peak_torque_nm: w.peak_torque_nm,
-    }
-}
-
 /// The report's view of a run.
 pub(super) fn controller_run(run: &Run) -> ControllerRun {
     let mut s = TimeSeries::default();
@@ -80,8 +70,8 @@ pub(super) fn controller_run(run: &Run) -> ControllerRun {
         tag: f.tag.into(),
         paper: f.paper,
         series: s,
-        whole: window(&run.output.metrics.whole),
-        excl: window(&run.output.metrics.excl),
+        whole: run.output.metrics.whole,
+        excl: run.output.metrics.excl,
     }
 }
 
