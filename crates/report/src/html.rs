@@ -6,17 +6,21 @@ use crate::data::ReportData;
 use crate::figures::Figure;
 use crate::tables::Table;
 
-/// The style sheet, inlined. Figures keep their drawn size (text at 1×, never below 11 px)
-/// and scroll sideways where the page is narrower; tables scroll sideways too.
+/// The style sheet, inlined. Figures are drawn at most their own size and scale down to the
+/// page's width (their text is drawn large enough to stay ≥ 10 px on a 400 px phone); a
+/// map/error pair stays side by side at every width. Tables scroll sideways.
 const CSS: &str = "body{font-family:sans-serif;max-width:1180px;margin:2em auto;padding:0 1em;\
 color:#222;line-height:1.45}h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;\
 margin-top:2em}.table{overflow-x:auto;margin:.6em 0 1.4em}table{border-collapse:collapse;\
 font-size:.9em}th,td{border:1px solid #ccc;padding:.25em .6em;text-align:right}\
 th{background:#f3f3f3}td:first-child,th:first-child{text-align:left}caption{caption-side:top;\
 text-align:left;font-style:italic;padding:.3em 0}figure{margin:1.2em 0 2em}\
-.panels{display:flex;flex-wrap:wrap;gap:6px;overflow-x:auto}.panels svg{flex:0 0 auto;\
-display:block}.pair{display:flex;flex-wrap:nowrap;gap:2px;flex:0 0 auto;\
-border:1px solid #eee}.block{display:flex;flex-wrap:wrap;gap:6px;flex:0 0 100%}figcaption{font-size:.92em;color:#333;margin-top:.4em}\
+.panels{display:flex;flex-wrap:wrap;gap:6px}.panels svg{flex:0 1 auto;display:block;\
+max-width:100%;height:auto;min-width:0}.pair{display:flex;flex-wrap:nowrap;gap:2px;\
+flex:1 1 440px;max-width:590px;min-width:0;border:1px solid #eee}.pair svg{flex:1 1 0;\
+width:100%}.block{display:flex;flex-wrap:wrap;gap:6px;flex:0 0 100%;min-width:0}\
+figcaption{font-size:.92em;color:#333;margin-top:.4em}\
+@media (max-width:600px){body{padding:0 .4em}figure{margin:1em 0 1.6em}}\
 nav a{margin-right:1em}code{background:#f5f5f5;padding:0 .2em}";
 
 /// Escapes `&`, `<`, `>`, `"` and `'` for HTML text and attribute values.

@@ -79,6 +79,22 @@ fn font_sizes(html: &str) -> Vec<f64> {
     out
 }
 
+/// The `width` attribute and the view box's width of an SVG document (chart units).
+fn widths(svg: &str) -> (f64, f64) {
+    let num = |after: &str| -> f64 {
+        svg.split(after)
+            .nth(1)
+            .map(|p| {
+                p.chars()
+                    .take_while(|c| c.is_ascii_digit() || *c == '.')
+                    .collect::<String>()
+            })
+            .and_then(|n| n.parse().ok())
+            .unwrap_or(0.0)
+    };
+    (num(" width=\""), num("viewBox=\"0 0 "))
+}
+
 #[test]
 fn html_is_self_contained_readable_and_well_formed() {
     let r = render(&synthetic::data()).unwrap();
@@ -104,24 +120,37 @@ fn html_is_self_contained_readable_and_well_formed() {
         h.matches("<div class=\"table\">").count(),
         "every table scrolls on its own"
     );
+    assert!(h.contains("name=\"viewport\""), "a viewport tag");
     for f in &r.figures {
-        // Fig. 5 is drawn at twice its displayed size (its view box is halved on display).
-        let scale = if f.id == "fig5" { 0.5 } else { 1.0 };
+        // Each SVG is shown at most at its `width` and scales with the page. On a 400 px
+        // phone the page's content is ~386 px wide (0.4 em padding each side), a pair's panel
+        // half of it less the gap and borders.
+        let phone = if f.group > 1 { 190.0 } else { 386.0 };
         for svg in &f.svgs {
+            let (shown, view) = widths(svg);
+            assert!(view > 0.0, "{}: a view box", f.id);
             let sizes = font_sizes(svg);
             assert!(!sizes.is_empty(), "{}: no text", f.id);
-            let small: Vec<f64> = sizes
-                .iter()
-                .map(|s| s * scale)
-                .filter(|s| *s < 11.0)
-                .collect();
+            let at = |page: f64| {
+                let scale = shown.min(page) / view;
+                sizes
+                    .iter()
+                    .map(|s| s * scale)
+                    .fold(f64::INFINITY, f64::min)
+            };
+            assert!(at(1180.0) >= 11.0, "{}: text below 11 px at 1×", f.id);
             assert!(
-                small.is_empty(),
-                "{}: SVG text below 11 px: {small:?}",
-                f.id
+                at(phone) >= 10.0,
+                "{}: text {} px at 400 px",
+                f.id,
+                at(phone)
             );
         }
     }
+    assert!(
+        h.contains("max-width:100%;height:auto"),
+        "figures scale down to the page"
+    );
     assert!(h.contains("&lt;markup&gt; &amp; &quot;quotes&quot;"));
     assert!(!h.contains("<markup>"));
     assert!(h.contains("Jᵀ &lt;angle only&gt;"));

@@ -47,8 +47,43 @@ fn error(id: &str, mapped: &Surface, exact: &Surface, label: &str) -> Result<Vec
         .collect())
 }
 
-/// The panels of one element: for each setup, (mapped, error), on shared scales.
-fn element_panels(id: &str, setups: &[&MapSurfaces], k: usize) -> Result<Vec<String>> {
+/// An error panel whose largest error is below this fraction of its element's largest gets a
+/// scale of its own (on the shared one it would look blank).
+pub(crate) const OWN_SCALE_BELOW: f64 = 0.1;
+
+/// The largest finite |e| of `err`.
+fn max_abs(err: &[f64]) -> f64 {
+    err.iter()
+        .filter(|v| v.is_finite())
+        .fold(0.0_f64, |m, v| m.max(v.abs()))
+}
+
+/// The colour range of one error panel: the element's shared ±`shared`, or ±`own` where
+/// `own` < [`OWN_SCALE_BELOW`] · `shared` (and not zero). Returns the range and whether it
+/// is the panel's own.
+fn error_range(own: f64, shared: f64) -> ((f64, f64), bool) {
+    if own > 0.0 && own < OWN_SCALE_BELOW * shared {
+        ((-own, own), true)
+    } else if shared > 0.0 {
+        ((-shared, shared), false)
+    } else {
+        ((-ROUNDING, ROUNDING), false)
+    }
+}
+
+/// The panels of one element, and the titles of its error panels drawn on a scale of their
+/// own.
+#[derive(Debug, Default)]
+struct ElementPanels {
+    svgs: Vec<String>,
+    own_scale: Vec<String>,
+    shared: Option<(String, f64)>,
+}
+
+/// The panels of one element: for each setup, (mapped, error); the mapped panels on one
+/// scale, the error panels on one scale symmetric about 0 unless their errors are too small
+/// for it ([`error_range`]).
+fn element_panels(id: &str, setups: &[&MapSurfaces], k: usize) -> Result<ElementPanels> {
     let pairs: Vec<(&MapSurfaces, &Surface, &Surface)> = setups
         .iter()
         .filter_map(|m| m.elements.get(k).map(|(a, b)| (*m, a, b)))
@@ -60,37 +95,68 @@ fn element_panels(id: &str, setups: &[&MapSurfaces], k: usize) -> Result<Vec<Str
     let mut zs: Vec<&[f64]> = pairs.iter().map(|(_, a, _)| a.z.as_slice()).collect();
     zs.extend(pairs.first().map(|(_, _, b)| b.z.as_slice()));
     let values = range(&zs);
-    let emax = errors
-        .iter()
-        .flatten()
-        .filter(|v| v.is_finite())
-        .fold(0.0_f64, |m, v| m.max(v.abs()));
-    let erange = if emax > 0.0 {
-        (-emax, emax)
-    } else {
-        (-ROUNDING, ROUNDING)
-    };
-    let mut svgs = Vec::new();
+    let emax = errors.iter().map(|e| max_abs(e)).fold(0.0_f64, f64::max);
+    let mut out = ElementPanels::default();
     for ((m, mapped, _), err) in pairs.iter().zip(errors) {
         let shown = Surface {
             title: format!("{} {}", m.label, mapped.title),
             ..(*mapped).clone()
         };
-        svgs.push(heatmap(id, &shown, Scale::Sequential, values, "")?);
-        let own = err.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
+        out.svgs
+            .push(heatmap(id, &shown, Scale::Sequential, values, "")?);
+        let own = max_abs(&err);
+        let (erange, is_own) = error_range(own, emax);
         let note = if own > 0.0 {
             String::new()
         } else {
             format!("|error| < {ROUNDING:.0e}: 0")
         };
+        let scale = if is_own { ", own scale" } else { "" };
+        let name = format!("{} {}", m.label, mapped.title);
         let e = Surface {
-            title: format!("{} {} error, max {}", m.label, mapped.title, sig3(own)),
+            title: format!("{name} error, max {}{scale}", sig3(own)),
             z: err,
             ..(*mapped).clone()
         };
-        svgs.push(heatmap(id, &e, Scale::Diverging, erange, &note)?);
+        if is_own {
+            out.own_scale.push(format!("{name} (±{})", sig3(own)));
+        } else if out.shared.is_none() && emax > 0.0 {
+            out.shared = Some((mapped.title.clone(), emax));
+        }
+        out.svgs
+            .push(heatmap(id, &e, Scale::Diverging, erange, &note)?);
     }
-    Ok(svgs)
+    Ok(out)
+}
+
+/// The caption's sentence on the error panels' scales, from the scales drawn.
+fn scales_sentence(panels: &[ElementPanels], unit: &str) -> String {
+    let shared: Vec<String> = panels
+        .iter()
+        .filter_map(|p| p.shared.as_ref())
+        .map(|(t, v)| format!("±{} {unit} for {t}", sig3(*v)))
+        .collect();
+    let own: Vec<String> = panels
+        .iter()
+        .flat_map(|p| p.own_scale.iter().cloned())
+        .collect();
+    let mut s = format!(
+        "The error panels of one element share one scale symmetric about 0, so their \
+         colours compare directly ({})",
+        and_list(&shared)
+    );
+    if own.is_empty() {
+        s.push('.');
+    } else {
+        s.push_str(&format!(
+            "; a panel whose largest error is below {} of its element's largest has a scale \
+             of its own, marked \"own scale\" in its title, so that it does not look blank: \
+             {}.",
+            sig3(OWN_SCALE_BELOW),
+            and_list(&own)
+        ));
+    }
+    s
 }
 
 fn figure(data: &ReportData, matrix: &str, setups: &[&MapSurfaces]) -> Result<Figure> {
@@ -108,10 +174,17 @@ fn figure(data: &ReportData, matrix: &str, setups: &[&MapSurfaces]) -> Result<Fi
         )
     };
     let n = setups.iter().map(|m| m.elements.len()).max().unwrap_or(0);
-    let mut svgs = Vec::new();
-    for k in 0..n {
-        svgs.extend(element_panels(id, setups, k)?);
-    }
+    let panels = (0..n)
+        .map(|k| element_panels(id, setups, k))
+        .collect::<Result<Vec<_>>>()?;
+    let unit = setups
+        .iter()
+        .flat_map(|m| m.elements.first())
+        .map(|(a, _)| a.unit.clone())
+        .next()
+        .unwrap_or_default();
+    let scales = scales_sentence(&panels, &unit);
+    let svgs: Vec<String> = panels.into_iter().flat_map(|p| p.svgs).collect();
     // Every setup has every element here, so each element's block has the same size.
     let block = if svgs.len() == 2 * n * setups.len() {
         2 * setups.len()
@@ -166,9 +239,8 @@ fn figure(data: &ReportData, matrix: &str, setups: &[&MapSurfaces]) -> Result<Fi
              its error, mapped minus exact (right; blue negative, red positive), {same}. The \
              mapped panels of one element share one colour scale (the range of the exact \
              element and of every map of it, as in Fig. 4's panel when no map leaves that \
-             range); the error panels of one element share one scale symmetric about 0, so \
-             their colours compare directly. Errors below {ROUNDING:.0e} in magnitude are \
-             floating-point rounding and drawn as 0.{structured} {paper}",
+             range). {scales} Errors below {ROUNDING:.0e} in magnitude are floating-point \
+             rounding and drawn as 0.{structured} {paper}",
             and_list(&described)
         ),
         svgs,
@@ -191,4 +263,20 @@ pub(super) fn fig8_9(data: &ReportData) -> Result<Vec<Figure>> {
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn small_errors_get_their_own_scale() {
+        // Structured Jᵀ 21 (4.2e-4 m) beside the angle-only map (0.10 m): its own scale.
+        assert_eq!(error_range(4.2e-4, 0.1), ((-4.2e-4, 4.2e-4), true));
+        // A tenth or more of the largest: the shared scale.
+        assert_eq!(error_range(0.02, 0.1), ((-0.1, 0.1), false));
+        assert_eq!(error_range(0.1, 0.1), ((-0.1, 0.1), false));
+        // Nothing but rounding: a tiny shared scale, drawn white.
+        assert_eq!(error_range(0.0, 0.0), ((-ROUNDING, ROUNDING), false));
+    }
 }

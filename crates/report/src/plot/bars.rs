@@ -35,8 +35,8 @@ pub(crate) fn bar_chart(
         let mut chart = ChartBuilder::on(&root)
             .caption(title, (FONT, 17))
             .margin(8)
-            .x_label_area_size(30)
-            .y_label_area_size(52)
+            .x_label_area_size(32)
+            .y_label_area_size(60)
             .build_cartesian_2d((0..n - 1).into_segmented(), 0.0..top)
             .map_err(&e)?;
         let names: Vec<&str> = bars.iter().map(|b| b.0.as_str()).collect();
@@ -52,8 +52,8 @@ pub(crate) fn bar_chart(
                 }
                 SegmentValue::Last => String::new(),
             })
-            .label_style((FONT, 14))
-            .axis_desc_style((FONT, 15))
+            .label_style((FONT, 16))
+            .axis_desc_style((FONT, 16))
             .draw()
             .map_err(&e)?;
         chart

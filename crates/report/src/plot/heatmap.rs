@@ -2,16 +2,18 @@
 //! embedded PNG (so a 91 × 51 grid costs ~19 kB), drawn without smoothing.
 
 use super::png::{base64, png_rgb};
-use super::svg::{hex, nice_ticks, tick_label, Anchor, Svg, TEXT};
+use super::svg::{hex, nice_ticks, text_width, tick_label, Anchor, Svg, TEXT};
 use crate::data::Surface;
 use crate::error::{ReportError, Result};
 
-/// Width and height of one heat-map panel (px): two fit side by side twice in 1180 px.
-pub(crate) const SIZE: (u32, u32) = (288, 236);
-const LEFT: f64 = 54.0;
-const RIGHT: f64 = 76.0;
-const TOP: f64 = 26.0;
-const BOTTOM: f64 = 42.0;
+/// Width and height of one heat-map panel (chart units; drawn at most this size, scaled down
+/// to the page's width): two pairs fit side by side in 1180 px, one pair in a 400 px phone.
+pub(crate) const SIZE: (u32, u32) = (290, 272);
+const LEFT: f64 = 62.0;
+const RIGHT: f64 = 86.0;
+/// Room for a title of two lines.
+const TOP: f64 = 48.0;
+const BOTTOM: f64 = 48.0;
 
 /// How values map to colours.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -99,6 +101,20 @@ fn span(g: &[f64]) -> (f64, f64) {
     }
 }
 
+/// `title` in at most two lines of `width` units at [`TEXT`] size, split at a space (a longer
+/// second line is left to overflow rather than cut).
+fn title_lines(title: &str, width: f64) -> Vec<String> {
+    if text_width(title, TEXT) <= width {
+        return vec![title.to_owned()];
+    }
+    let words: Vec<&str> = title.split(' ').collect();
+    let split = (1..words.len())
+        .rev()
+        .find(|&k| text_width(&words[..k].join(" "), TEXT) <= width)
+        .unwrap_or(1);
+    vec![words[..split].join(" "), words[split..].join(" ")]
+}
+
 /// One heat-map panel of `s` (x: angle in degrees, y: radius in m) with its colour bar over
 /// `range` (values outside are drawn at its ends), as an SVG document. `note`, if not empty,
 /// is written under the title (e.g. "|e| < 1e-12: shown as 0").
@@ -147,7 +163,9 @@ pub(crate) fn heatmap(
         format!("{} ({})", s.title, s.unit)
     };
     let mut svg = Svg::new(w, h, &title);
-    svg.text(w / 2.0, 16.0, 13.0, Anchor::Middle, &title);
+    for (k, line) in title_lines(&title, w - 6.0).iter().enumerate() {
+        svg.text(w / 2.0, 18.0 + 19.0 * k as f64, TEXT, Anchor::Middle, line);
+    }
     svg.image((LEFT, TOP), (pw, ph), &uri);
     if !note.is_empty() {
         svg.text(LEFT + pw / 2.0, TOP + ph / 2.0, TEXT, Anchor::Middle, note);
@@ -160,7 +178,7 @@ pub(crate) fn heatmap(
         svg.line((x, TOP + ph), (x, TOP + ph + 4.0), "#666", 1.0);
         svg.text(
             x,
-            TOP + ph + 16.0,
+            TOP + ph + 19.0,
             TEXT,
             Anchor::Middle,
             &tick_label(t, xstep),
@@ -173,7 +191,7 @@ pub(crate) fn heatmap(
         svg.line((LEFT - 4.0, y), (LEFT, y), "#666", 1.0);
         svg.text(
             LEFT - 6.0,
-            y + 4.0,
+            y + 5.0,
             TEXT,
             Anchor::End,
             &tick_label(t, ystep),
@@ -186,9 +204,9 @@ pub(crate) fn heatmap(
         Anchor::Middle,
         "angle θ (°)",
     );
-    svg.vtext(13.0, TOP + ph / 2.0, "radius r (m)");
+    svg.vtext(15.0, TOP + ph / 2.0, "radius r (m)");
     // Colour bar.
-    let bx = LEFT + pw + 10.0;
+    let bx = LEFT + pw + 8.0;
     const STEPS: usize = 40;
     let dz = (zmax - zmin) / STEPS as f64;
     for i in 0..STEPS {
@@ -207,7 +225,7 @@ pub(crate) fn heatmap(
         svg.line((bx + 12.0, y), (bx + 15.0, y), "#666", 1.0);
         svg.text(
             bx + 17.0,
-            y + 4.0,
+            y + 5.0,
             TEXT,
             Anchor::Start,
             &tick_label(t, bstep),

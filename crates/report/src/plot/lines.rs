@@ -8,11 +8,11 @@ use super::svg::{decade_label, hex, nice_ticks, text_width, tick_label, Anchor, 
 use super::{downsample, value_range};
 
 /// Left, right, bottom margins of the plot area (px).
-const LEFT: f64 = 66.0;
+const LEFT: f64 = 80.0;
 const RIGHT: f64 = 16.0;
-const BOTTOM: f64 = 44.0;
+const BOTTOM: f64 = 48.0;
 /// Height of one legend row (px).
-const LEGEND_ROW: f64 = 18.0;
+const LEGEND_ROW: f64 = 21.0;
 
 /// One line of a chart.
 #[derive(Debug, Clone, Copy)]
@@ -150,7 +150,7 @@ fn legend_layout<'a>(lines: &'a [Line<'a>], w: f64) -> Vec<Vec<&'a Line<'a>>> {
 pub(crate) fn line_chart(c: &Chart<'_>, lines: &[Line<'_>]) -> String {
     let (w, h) = (f64::from(c.size.0), f64::from(c.size.1));
     let legend = legend_layout(lines, w);
-    let top = 28.0 + LEGEND_ROW * legend.len() as f64 + 4.0;
+    let top = 30.0 + LEGEND_ROW * legend.len() as f64 + 6.0;
     let (pw, ph) = (w - LEFT - RIGHT, h - top - BOTTOM);
     let mut pts: Vec<Vec<(f64, f64)>> = lines
         .iter()
@@ -210,9 +210,9 @@ pub(crate) fn line_chart(c: &Chart<'_>, lines: &[Line<'_>]) -> String {
     let py = |y: f64| top + ph - (y.clamp(y0, y1) - y0) / (y1 - y0) * ph;
 
     let mut s = Svg::new(w, h, c.title);
-    s.title(w / 2.0, 18.0, c.title);
+    s.title(w / 2.0, 20.0, c.title);
     for (k, row) in legend.iter().enumerate() {
-        let y = 28.0 + LEGEND_ROW * k as f64 + 9.0;
+        let y = 30.0 + LEGEND_ROW * k as f64 + 12.0;
         let mut x = LEFT;
         for l in row {
             let color = hex((l.color.0, l.color.1, l.color.2));
@@ -228,13 +228,13 @@ pub(crate) fn line_chart(c: &Chart<'_>, lines: &[Line<'_>]) -> String {
     }
     // Grid and ticks.
     let grid = "#e6e6e6";
-    let xt = nice_ticks(x0, x1, ((pw / 70.0) as usize).max(2));
+    let xt = nice_ticks(x0, x1, ((pw / 80.0) as usize).max(2));
     let xstep = xt.get(1).zip(xt.first()).map_or(x1 - x0, |(b, a)| b - a);
     for &t in &xt {
         s.line((px(t), top), (px(t), top + ph), grid, 1.0);
         s.text(
             px(t),
-            top + ph + 16.0,
+            top + ph + 19.0,
             TEXT,
             Anchor::Middle,
             &tick_label(t, xstep),
@@ -259,7 +259,7 @@ pub(crate) fn line_chart(c: &Chart<'_>, lines: &[Line<'_>]) -> String {
                 );
                 s.text(
                     LEFT - 6.0,
-                    py(f64::from(k)) + 4.0,
+                    py(f64::from(k)) + 5.0,
                     TEXT,
                     Anchor::End,
                     &decade_label(k),
@@ -273,7 +273,7 @@ pub(crate) fn line_chart(c: &Chart<'_>, lines: &[Line<'_>]) -> String {
             s.line((LEFT, py(t)), (LEFT + pw, py(t)), grid, 1.0);
             s.text(
                 LEFT - 6.0,
-                py(t) + 4.0,
+                py(t) + 5.0,
                 TEXT,
                 Anchor::End,
                 &tick_label(t, ystep),
@@ -282,7 +282,7 @@ pub(crate) fn line_chart(c: &Chart<'_>, lines: &[Line<'_>]) -> String {
     }
     s.rect((LEFT, top), (pw, ph), "none", "#888");
     s.text(LEFT + pw / 2.0, h - 8.0, TEXT, Anchor::Middle, c.x_desc);
-    s.vtext(15.0, top + ph / 2.0, c.y_desc);
+    s.vtext(16.0, top + ph / 2.0, c.y_desc);
     for (l, p) in lines.iter().zip(&pts) {
         let screen: Vec<(f64, f64)> = p
             .iter()

@@ -5,10 +5,12 @@ use core::fmt::Write as _;
 
 use crate::html::escape;
 
-/// Smallest text size of any chart (px at 1×).
-pub(crate) const TEXT: f64 = 12.0;
-/// Title size (px).
-pub(crate) const TITLE: f64 = 14.0;
+/// Smallest text size of any chart, in the chart's own units (px at its drawn size). Charts
+/// scale down to the page's width (at most to about 0.64 of their size on a 400 px phone, a
+/// heat-map pair), so 16 units stay above 10 px there.
+pub(crate) const TEXT: f64 = 16.0;
+/// Title size (chart units).
+pub(crate) const TITLE: f64 = 17.0;
 
 /// An SVG document being written.
 #[derive(Debug)]

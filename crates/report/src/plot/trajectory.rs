@@ -56,7 +56,7 @@ pub(crate) fn trajectory(id: &str, title: &str, f: &TrajectoryFigure) -> Result<
         let root = SVGBackend::with_string(&mut buf, (px(SIZE.0), px(SIZE.1))).into_drawing_area();
         root.fill(&WHITE).map_err(&e)?;
         let mut chart = ChartBuilder::on(&root)
-            .caption(title, (FONT, px(14)))
+            .caption(title, (FONT, px(19)))
             .margin(px(10))
             .x_label_area_size(px(36))
             .y_label_area_size(px(50))
@@ -69,8 +69,8 @@ pub(crate) fn trajectory(id: &str, title: &str, f: &TrajectoryFigure) -> Result<
             .x_label_formatter(&|v| format!("{v:.2}"))
             .y_label_formatter(&|v| format!("{v:.2}"))
             .light_line_style(RGBColor(238, 238, 238))
-            .label_style((FONT, px(14)))
-            .axis_desc_style((FONT, px(14)))
+            .label_style((FONT, px(19)))
+            .axis_desc_style((FONT, px(19)))
             .draw()
             .map_err(&e)?;
         let dom = sector(f);
@@ -126,7 +126,7 @@ pub(crate) fn trajectory(id: &str, title: &str, f: &TrajectoryFigure) -> Result<
             chart
                 .draw_series(core::iter::once(
                     EmptyElement::at(pose.tip)
-                        + Text::new(label, (spx(6), spx(-4)), (FONT, px(14))),
+                        + Text::new(label, (spx(6), spx(-4)), (FONT, px(19))),
                 ))
                 .map_err(&e)?;
         }
@@ -137,7 +137,7 @@ pub(crate) fn trajectory(id: &str, title: &str, f: &TrajectoryFigure) -> Result<
             .position(SeriesLabelPosition::UpperRight)
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(160, 160, 160))
-            .label_font((FONT, px(14)))
+            .label_font((FONT, px(19)))
             .draw()
             .map_err(&e)?;
         root.present().map_err(&e)?;
