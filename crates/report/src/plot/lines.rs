@@ -13,6 +13,8 @@ const RIGHT: f64 = 16.0;
 const BOTTOM: f64 = 48.0;
 /// Height of one legend row (px).
 const LEGEND_ROW: f64 = 21.0;
+/// Space after a legend entry (px; `text_width` is an estimate, so generous).
+const LEGEND_GAP: f64 = 26.0;
 
 /// One line of a chart.
 #[derive(Debug, Clone, Copy)]
@@ -132,7 +134,7 @@ fn legend_layout<'a>(lines: &'a [Line<'a>], w: f64) -> Vec<Vec<&'a Line<'a>>> {
     let mut rows: Vec<Vec<&Line<'_>>> = vec![Vec::new()];
     let mut x = LEFT;
     for l in lines.iter().filter(|l| !l.label.is_empty()) {
-        let need = 28.0 + text_width(l.label, TEXT) + 14.0;
+        let need = 28.0 + text_width(l.label, TEXT) + LEGEND_GAP;
         if x + need > w - RIGHT && !rows.last().is_some_and(Vec::is_empty) {
             rows.push(Vec::new());
             x = LEFT;
@@ -223,7 +225,7 @@ pub(crate) fn line_chart(c: &Chart<'_>, lines: &[Line<'_>]) -> String {
                 l.dash,
             );
             s.text(x + 28.0, y, TEXT, Anchor::Start, l.label);
-            x += 28.0 + text_width(l.label, TEXT) + 14.0;
+            x += 28.0 + text_width(l.label, TEXT) + LEGEND_GAP;
         }
     }
     // Grid and ticks.
