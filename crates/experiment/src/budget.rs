@@ -128,10 +128,15 @@ fn check_setup(
     kind: fuzzymap_mapping::SetupKind,
     s: &SetupConfig,
 ) -> Result<()> {
-    for &name in kind.element_names() {
+    for &name in kind.elements() {
         let e = s.element(name);
         let params = consequent_params(&e.mfs, e.output_type);
-        let mfs_key = if s.elements.get(name).and_then(|o| o.mfs.as_ref()).is_some() {
+        let mfs_key = if s
+            .elements
+            .get(name.name())
+            .and_then(|o| o.mfs.as_ref())
+            .is_some()
+        {
             format!("mapping.{key}.elements.{name}.mfs")
         } else {
             format!("mapping.{key}.mfs")

@@ -1,6 +1,7 @@
-//! Typed names of the experiment: controllers, map setups, matrix elements and structured
-//! factors, each with one table that every user reads (STYLE.md convention 16). Strings
-//! appear only at the edges: [`ControllerId::key`] on the command line and in JSON,
+//! Typed names of the experiment: controllers and map setups, each with one table that every
+//! user reads (STYLE.md convention 16); matrix elements and structured factors are
+//! `fuzzymap_mapping`'s [`Element`](crate::Element) and [`Factor`](crate::Factor), re-exported.
+//! Strings appear only at the edges: [`ControllerId::key`] on the command line and in JSON,
 //! [`ControllerInfo::label`] in reports.
 
 use core::fmt;
@@ -296,92 +297,5 @@ impl SetupId {
 impl fmt::Display for SetupId {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.key())
-    }
-}
-
-/// An element of a 2×2 matrix (Jᵀ or B J⁻¹), row and column from 1 as in the paper.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct Element {
-    /// Row, 1 or 2.
-    pub row: u8,
-    /// Column, 1 or 2.
-    pub col: u8,
-}
-
-impl Element {
-    /// The four elements, row-major: 11, 12, 21, 22.
-    pub const ALL: [Element; 4] = [
-        Element { row: 1, col: 1 },
-        Element { row: 1, col: 2 },
-        Element { row: 2, col: 1 },
-        Element { row: 2, col: 2 },
-    ];
-
-    /// Row-major index 0–3 (into [`Element::ALL`] and the paper's error rows).
-    pub fn index(self) -> usize {
-        usize::from(2 * (self.row - 1) + (self.col - 1))
-    }
-
-    /// Its name in map directories and tables: `"11"` … `"22"`.
-    pub fn name(self) -> &'static str {
-        ["11", "12", "21", "22"][self.index() & 3]
-    }
-
-    /// The element named `"11"` … `"22"`.
-    pub fn from_name(name: &str) -> Option<Element> {
-        Element::ALL.into_iter().find(|e| e.name() == name)
-    }
-}
-
-impl fmt::Display for Element {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}{}", self.row, self.col)
-    }
-}
-
-/// A structured factor map: the elements of Kᵀ(r) and B K⁻¹(r) that are not constant.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum Factor {
-    /// Kᵀ 21.
-    Kt21,
-    /// Kᵀ 22.
-    Kt22,
-    /// B K⁻¹ 11.
-    Bk11,
-    /// B K⁻¹ 12.
-    Bk12,
-    /// B K⁻¹ 21.
-    Bk21,
-    /// B K⁻¹ 22.
-    Bk22,
-}
-
-impl Factor {
-    /// The six factors, in [`fuzzymap_control::StructuredMaps`] order.
-    pub const ALL: [Factor; 6] = [
-        Factor::Kt21,
-        Factor::Kt22,
-        Factor::Bk11,
-        Factor::Bk12,
-        Factor::Bk21,
-        Factor::Bk22,
-    ];
-
-    /// Its name in map directories: `kt21`, …
-    pub fn name(self) -> &'static str {
-        match self {
-            Factor::Kt21 => "kt21",
-            Factor::Kt22 => "kt22",
-            Factor::Bk11 => "bk11",
-            Factor::Bk12 => "bk12",
-            Factor::Bk21 => "bk21",
-            Factor::Bk22 => "bk22",
-        }
-    }
-}
-
-impl fmt::Display for Factor {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
     }
 }

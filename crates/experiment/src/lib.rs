@@ -14,9 +14,9 @@ mod settings;
 mod tomlerr;
 
 pub use error::{ExperimentError, Result};
-pub use ids::{
-    ControllerId, ControllerInfo, Element, Factor, SetupId, SetupInfo, CONTROLLERS, SETUPS,
-};
+/// The typed matrix elements and structured factors are the mapping crate's.
+pub use fuzzymap_mapping::{Element, ElementId, Factor};
+pub use ids::{ControllerId, ControllerInfo, SetupId, SetupInfo, CONTROLLERS, SETUPS};
 pub use load::{load, parse, ControllerGains, Experiment, PAPER_SOURCE, PAPER_TOML};
 pub use maps::{controller, maps_for};
 pub use paper::{

@@ -20,8 +20,9 @@ use fuzzymap_mapping::{
 };
 
 use crate::error::{ExperimentError, Result, ResultExt};
-use crate::ids::{ControllerId, Element, Factor, SetupId};
+use crate::ids::{ControllerId, SetupId};
 use crate::load::Experiment;
+use fuzzymap_mapping::{Element, ElementId, Factor};
 
 /// The inputs a PD+FMT controller feeds the maps of `setup`, and their text.
 fn fed_inputs(setup: SetupId) -> (&'static [&'static [InputVar]], &'static str) {
@@ -99,9 +100,9 @@ fn setup(maps: &MapSet, id: SetupId) -> Result<&TrainedSetup> {
     })
 }
 
-/// The map `name` of `s`, checked to take the inputs the controller feeds it.
-fn map<'a>(s: &'a TrainedSetup, id: SetupId, name: &str) -> Result<&'a ElementMap> {
-    let m = s.map(name).ok_or_else(|| {
+/// The map of element `name` of `s`, checked to take the inputs the controller feeds it.
+fn map(s: &TrainedSetup, id: SetupId, name: ElementId) -> Result<&ElementMap> {
+    let m = s.element_map(name).ok_or_else(|| {
         ExperimentError::invalid(
             format!("maps.{}", s.name),
             format!("no map `{name}`"),
@@ -119,7 +120,7 @@ fn map<'a>(s: &'a TrainedSetup, id: SetupId, name: &str) -> Result<&'a ElementMa
     Ok(m)
 }
 
-fn evaluator(s: &TrainedSetup, id: SetupId, name: &str) -> Result<Evaluator<f64>> {
+fn evaluator(s: &TrainedSetup, id: SetupId, name: ElementId) -> Result<Evaluator<f64>> {
     Ok(map(s, id, name)?.evaluator().clone())
 }
 
@@ -147,7 +148,7 @@ pub(crate) fn map_inputs(what: &str, inputs: &[InputVar]) -> Result<MapInputs> {
 /// The inputs of the four element maps of `s`, in element order.
 pub(crate) fn element_inputs(s: &TrainedSetup) -> Result<[MapInputs; 4]> {
     let one = |e: Element| -> Result<MapInputs> {
-        let m = s.map(e.name()).ok_or_else(|| {
+        let m = s.element_map(ElementId::Matrix(e)).ok_or_else(|| {
             ExperimentError::invalid(
                 format!("maps.{}", s.name),
                 format!("no map `{}`", e.name()),
@@ -164,12 +165,12 @@ pub(crate) fn element_inputs(s: &TrainedSetup) -> Result<[MapInputs; 4]> {
 fn fmt_maps(maps: &MapSet, jt: SetupId, bjinv: SetupId) -> Result<FmtMaps<f64>> {
     let (sj, sb) = (setup(maps, jt)?, setup(maps, bjinv)?);
     let four = |s: &TrainedSetup, id: SetupId| -> Result<[Evaluator<f64>; 4]> {
-        let [a, b, c, d] = Element::ALL;
+        let [a, b, c, d] = ElementId::MATRIX;
         Ok([
-            evaluator(s, id, a.name())?,
-            evaluator(s, id, b.name())?,
-            evaluator(s, id, c.name())?,
-            evaluator(s, id, d.name())?,
+            evaluator(s, id, a)?,
+            evaluator(s, id, b)?,
+            evaluator(s, id, c)?,
+            evaluator(s, id, d)?,
         ])
     };
     Ok(FmtMaps {
@@ -182,7 +183,7 @@ fn fmt_maps(maps: &MapSet, jt: SetupId, bjinv: SetupId) -> Result<FmtMaps<f64>> 
 
 fn structured_maps(maps: &MapSet) -> Result<StructuredMaps<f64>> {
     let s = setup(maps, SetupId::Structured)?;
-    let e = |f: Factor| evaluator(s, SetupId::Structured, f.name());
+    let e = |f: Factor| evaluator(s, SetupId::Structured, ElementId::Factor(f));
     Ok(StructuredMaps {
         kt21: e(Factor::Kt21)?,
         kt22: e(Factor::Kt22)?,

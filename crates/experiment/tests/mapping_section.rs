@@ -2,7 +2,7 @@
 //! partial tables keep the paper's values, bad values name their key.
 
 use fuzzymap_experiment::parse;
-use fuzzymap_mapping::{Algorithm, InputVar, MappingConfig, MfType, OutputType};
+use fuzzymap_mapping::{Algorithm, ElementId, InputVar, MappingConfig, MfType, OutputType};
 
 fn mapping(text: &str) -> MappingConfig {
     parse(text, "m.toml", None).unwrap().mapping
@@ -22,8 +22,8 @@ fn empty_table_is_the_paper() {
     assert_eq!(c.jt.output_type, OutputType::Constant);
     assert_eq!(c.bjinv_accurate.mfs, [3, 3]);
     assert_eq!(c.bjinv_accurate.mf_type, MfType::Gbellmf);
-    assert_eq!(c.bjinv_lowcost.element("11").mfs, [3, 2]);
-    assert_eq!(c.bjinv_lowcost.element("12").mfs, [2, 2]);
+    assert_eq!(c.bjinv_lowcost.element(ElementId::MATRIX[0]).mfs, [3, 2]);
+    assert_eq!(c.bjinv_lowcost.element(ElementId::MATRIX[1]).mfs, [2, 2]);
     assert_eq!(c.structured.inputs, [InputVar::Radius]);
 }
 
@@ -39,8 +39,8 @@ fn partial_tables_change_one_key() {
     assert_eq!(c.domain.train_points, [7, 4]);
     assert_eq!(c.domain.eval_points, [91, 51]);
     // An `elements` table replaces the default overrides.
-    assert_eq!(c.bjinv_lowcost.element("22").mfs, [2, 2]);
-    assert_eq!(c.bjinv_lowcost.element("11").mfs, [2, 2]);
+    assert_eq!(c.bjinv_lowcost.element(ElementId::MATRIX[3]).mfs, [2, 2]);
+    assert_eq!(c.bjinv_lowcost.element(ElementId::MATRIX[0]).mfs, [2, 2]);
 }
 
 #[test]

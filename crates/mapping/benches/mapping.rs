@@ -5,8 +5,8 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use fuzzymap_arm::{Arm, ArmParams};
 use fuzzymap_mapping::{
-    setup_margins, train_all, train_element, train_setups, Domain, ExactGrid, MappingConfig,
-    SetupKind,
+    setup_margins, train_all, train_element, train_setups, Domain, ElementId, ExactGrid, Factor,
+    MappingConfig, SetupKind,
 };
 
 fn bench(c: &mut Criterion) {
@@ -19,20 +19,20 @@ fn bench(c: &mut Criterion) {
         (
             "bjinv_lowcost",
             SetupKind::BJinv,
-            "11",
-            config.bjinv_lowcost.element("11"),
+            ElementId::MATRIX[0],
+            config.bjinv_lowcost.element(ElementId::MATRIX[0]),
         ),
         (
             "bjinv_accurate",
             SetupKind::BJinv,
-            "11",
-            config.bjinv_accurate.element("11"),
+            ElementId::MATRIX[0],
+            config.bjinv_accurate.element(ElementId::MATRIX[0]),
         ),
         (
             "structured",
             SetupKind::Structured,
-            "bk11",
-            config.structured.element("bk11"),
+            ElementId::Factor(Factor::Bk11),
+            config.structured.element(ElementId::Factor(Factor::Bk11)),
         ),
     ] {
         g.bench_function(format!("{setup}_{element}"), |b| {

@@ -12,6 +12,7 @@ pub use fuzzymap_anfis::{MfType, OutputType};
 
 use crate::element::SetupKind;
 use crate::error::{MappingError, Result};
+use crate::ids::ElementId;
 
 /// A map input. Map inputs are always in this order: angle (rad) first, radius (m) second.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -123,8 +124,8 @@ pub struct ElementSettings {
 
 impl SetupConfig {
     /// The settings of `element` (its override applied on the setup's values).
-    pub fn element(&self, element: &str) -> ElementSettings {
-        let o = self.elements.get(element);
+    pub fn element(&self, element: ElementId) -> ElementSettings {
+        let o = self.elements.get(element.name());
         ElementSettings {
             inputs: self.inputs.clone(),
             mfs: o
@@ -170,13 +171,12 @@ impl SetupConfig {
                 "a finite number > 0",
             ));
         }
-        let names = kind.element_names();
         for name in self.elements.keys() {
-            if !names.contains(&name.as_str()) {
+            if kind.element_named(name).is_none() {
                 return Err(bad("elements", name.clone(), kind.element_names_text()));
             }
         }
-        for name in names {
+        for &name in kind.elements() {
             let s = self.element(name);
             if s.mfs.len() != s.inputs.len() || s.mfs.iter().any(|&n| n < 2) {
                 return Err(bad(

@@ -56,7 +56,7 @@ pub(crate) fn map_cost(setup: &str, map: &ElementMap, points: &[(f64, f64)]) -> 
     let fis = map.fis();
     let err = |source| MappingError::Fis {
         setup: setup.to_string(),
-        element: map.name.clone(),
+        element: map.element.name().to_string(),
         source,
     };
     let ev = Evaluator::new(fis.cast::<Counted>()).map_err(err)?;

@@ -6,13 +6,7 @@ use core::fmt;
 use fuzzymap_arm::{structured_factors, Arm, Elbow, Mat2, StructuredFactors};
 
 use crate::error::Result;
-
-/// The element names of a full 2×2 matrix: row, column (1-based).
-pub const MATRIX_ELEMENTS: [&str; 4] = ["11", "12", "21", "22"];
-
-/// The element names of the structured factors: Kᵀ(r) = [[0, r], [kt21, kt22]] and
-/// B K⁻¹(r) = [[bk11, bk12], [bk21, bk22]] (spec/experiment.md "Structure").
-pub(crate) const STRUCTURED_ELEMENTS: [&str; 6] = ["kt21", "kt22", "bk11", "bk12", "bk21", "bk22"];
+use crate::ids::ElementId;
 
 /// A matrix of the control law (Eq. 10) that a setup provides a map of.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -62,12 +56,17 @@ pub enum SetupKind {
 }
 
 impl SetupKind {
-    /// The element names, in order.
-    pub fn element_names(self) -> &'static [&'static str] {
+    /// Its elements, in order (one map each).
+    pub fn elements(self) -> &'static [ElementId] {
         match self {
-            SetupKind::Jt | SetupKind::BJinv => &MATRIX_ELEMENTS,
-            SetupKind::Structured => &STRUCTURED_ELEMENTS,
+            SetupKind::Jt | SetupKind::BJinv => &ElementId::MATRIX,
+            SetupKind::Structured => &ElementId::FACTORS,
         }
+    }
+
+    /// Its element named `name` (`11`, `kt21`, …: a file stem or configuration key).
+    pub fn element_named(self, name: &str) -> Option<ElementId> {
+        self.elements().iter().copied().find(|e| e.name() == name)
     }
 
     /// The element names as a sentence (for error messages).
@@ -145,41 +144,14 @@ impl ExactPoint {
         }
     }
 
-    /// The exact value of element `name` of a setup of `kind` (`None` for an unknown name).
-    pub fn element(&self, kind: SetupKind, name: &str) -> Option<f64> {
-        match kind {
-            SetupKind::Jt => matrix_element(&self.jt, name),
-            SetupKind::BJinv => matrix_element(&self.bjinv, name),
-            SetupKind::Structured => factor_element(&self.factors, name),
-        }
-    }
-}
-
-/// Element `"ij"` (1-based row i, column j) of a matrix.
-pub fn matrix_element(m: &Mat2<f64>, name: &str) -> Option<f64> {
-    let (r, c) = element_index(name)?;
-    Some(m.at(r, c))
-}
-
-/// 0-based (row, column) of `"11"`, `"12"`, `"21"`, `"22"`.
-pub(crate) fn element_index(name: &str) -> Option<(usize, usize)> {
-    match name {
-        "11" => Some((0, 0)),
-        "12" => Some((0, 1)),
-        "21" => Some((1, 0)),
-        "22" => Some((1, 1)),
-        _ => None,
-    }
-}
-
-/// One of the structured factors by name (`kt21`, `kt22`, `bk11`, …).
-pub(crate) fn factor_element(f: &StructuredFactors<f64>, name: &str) -> Option<f64> {
-    match name {
-        "kt21" => Some(f.kt21),
-        "kt22" => Some(f.kt22),
-        _ => {
-            let rest = name.strip_prefix("bk")?;
-            matrix_element(&f.bk, rest)
+    /// The exact value of element `id` of a setup of `kind` (`None` when a setup of `kind`
+    /// has no such element).
+    pub fn element(&self, kind: SetupKind, id: ElementId) -> Option<f64> {
+        match (kind, id) {
+            (SetupKind::Jt, ElementId::Matrix(e)) => Some(e.of(&self.jt)),
+            (SetupKind::BJinv, ElementId::Matrix(e)) => Some(e.of(&self.bjinv)),
+            (SetupKind::Structured, ElementId::Factor(f)) => Some(f.of(&self.factors)),
+            _ => None,
         }
     }
 }
@@ -199,22 +171,33 @@ mod tests {
             .unwrap();
         let jt = arm.jacobian(q).transpose();
         let bj = arm.b_jinv(q).unwrap();
-        for (name, (r, c)) in MATRIX_ELEMENTS
-            .iter()
-            .map(|n| (*n, element_index(n).unwrap()))
-        {
-            assert_abs_diff_eq!(e.element(SetupKind::Jt, name).unwrap(), jt.at(r, c));
-            assert_abs_diff_eq!(e.element(SetupKind::BJinv, name).unwrap(), bj.at(r, c));
+        for (k, &id) in ElementId::MATRIX.iter().enumerate() {
+            let (r, c) = (k / 2, k % 2);
+            assert_abs_diff_eq!(e.element(SetupKind::Jt, id).unwrap(), jt.at(r, c));
+            assert_abs_diff_eq!(e.element(SetupKind::BJinv, id).unwrap(), bj.at(r, c));
         }
         // Jᵀ row 1 is (−y, x).
         assert_abs_diff_eq!(e.jt.at(0, 0), -0.4 * 0.7_f64.sin(), epsilon = 1e-14);
         assert_abs_diff_eq!(e.jt.at(0, 1), 0.4 * 0.7_f64.cos(), epsilon = 1e-14);
-        assert!(e.element(SetupKind::Jt, "13").is_none());
-        assert!(e.element(SetupKind::Structured, "kt11").is_none());
+        assert!(e
+            .element(SetupKind::Jt, ElementId::Factor(crate::Factor::Kt21))
+            .is_none());
+        assert!(e
+            .element(SetupKind::Structured, ElementId::MATRIX[0])
+            .is_none());
         assert_abs_diff_eq!(
-            e.element(SetupKind::Structured, "bk12").unwrap(),
+            e.element(
+                SetupKind::Structured,
+                ElementId::Factor(crate::Factor::Bk12)
+            )
+            .unwrap(),
             e.factors.bk.at(0, 1)
         );
+        assert_eq!(
+            SetupKind::Structured.element_named("kt22"),
+            Some(ElementId::Factor(crate::Factor::Kt22))
+        );
+        assert_eq!(SetupKind::Jt.element_named("kt22"), None);
     }
 
     #[test]

@@ -6,6 +6,7 @@ mod cost;
 mod domain;
 mod element;
 mod error;
+mod ids;
 mod mapset;
 mod metrics;
 mod report;
@@ -18,8 +19,9 @@ pub use config::{
 };
 pub use cost::MapCost;
 pub use domain::{Domain, Polar};
-pub use element::{matrix_element, ExactPoint, Matrix, SetupKind, MATRIX_ELEMENTS};
+pub use element::{ExactPoint, Matrix, SetupKind};
 pub use error::{MappingError, Result};
+pub use ids::{Element, ElementId, Factor};
 pub use mapset::{ElementMap, MapLayout, MapSet, MapValue, TrainedSetup};
 pub use metrics::{element_errors, ErrorStats, ExactGrid};
 pub use report::{MappingReport, ReferenceErrors, SetupReport};

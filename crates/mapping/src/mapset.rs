@@ -10,14 +10,15 @@ use fuzzymap_arm::{rotation_neg, Mat2};
 use fuzzymap_fis::{read_fis_file, write_fis, Consequent, Evaluator, Fis, NoFirePolicy};
 
 use crate::config::InputVar;
-use crate::element::{element_index, Matrix, SetupKind};
+use crate::element::{Matrix, SetupKind};
 use crate::error::{MappingError, Result};
+use crate::ids::{ElementId, Factor};
 
 /// One element's fuzzy map: a one-output Sugeno system and what its inputs are.
 #[derive(Debug, Clone)]
 pub struct ElementMap {
-    /// The element's name (`"11"`, `"kt21"`, …).
-    pub name: String,
+    /// The element it maps (its file is `<element>.fis`).
+    pub element: ElementId,
     /// The map's inputs, angle (rad) first, radius (m) second.
     pub inputs: Vec<InputVar>,
     evaluator: Evaluator<f64>,
@@ -51,10 +52,15 @@ impl ElementMap {
     ///
     /// # Errors
     /// [`MappingError::Fis`] when the system is invalid or its shape does not match.
-    pub fn new(setup: &str, name: &str, inputs: Vec<InputVar>, fis: Fis<f64>) -> Result<Self> {
+    pub fn new(
+        setup: &str,
+        element: ElementId,
+        inputs: Vec<InputVar>,
+        fis: Fis<f64>,
+    ) -> Result<Self> {
         let err = |source| MappingError::Fis {
             setup: setup.to_string(),
-            element: name.to_string(),
+            element: element.name().to_string(),
             source,
         };
         if fis.inputs.len() != inputs.len() {
@@ -71,7 +77,7 @@ impl ElementMap {
         }
         let evaluator = Evaluator::new(fis).map_err(err)?;
         Ok(ElementMap {
-            name: name.to_string(),
+            element,
             inputs,
             evaluator,
         })
@@ -143,25 +149,33 @@ pub struct TrainedSetup {
     pub name: String,
     /// What it maps.
     pub kind: SetupKind,
-    /// One map per element, in [`SetupKind::element_names`] order.
+    /// One map per element, in [`SetupKind::elements`] order.
     pub maps: Vec<ElementMap>,
 }
 
 impl TrainedSetup {
-    /// The map of element `name`.
-    pub fn map(&self, name: &str) -> Option<&ElementMap> {
-        self.maps.iter().find(|m| m.name == name)
+    /// The map of `element`.
+    pub fn element_map(&self, element: ElementId) -> Option<&ElementMap> {
+        self.maps.iter().find(|m| m.element == element)
     }
 
-    fn eval_named(&self, name: &str, angle: f64, radius: f64) -> Result<MapValue> {
-        let map = self.map(name).ok_or_else(|| MappingError::MissingMap {
-            path: format!("{}/{name}.fis", self.name),
-            setup: self.name.clone(),
-            element: name.to_string(),
-        })?;
+    /// The map of the element named `name` (`11`, `kt21`: a file stem, as a caller reading
+    /// names from outside has it).
+    pub fn map(&self, name: &str) -> Option<&ElementMap> {
+        self.element_map(self.kind.element_named(name)?)
+    }
+
+    fn eval_element(&self, element: ElementId, angle: f64, radius: f64) -> Result<MapValue> {
+        let map = self
+            .element_map(element)
+            .ok_or_else(|| MappingError::MissingMap {
+                path: format!("{}/{element}.fis", self.name),
+                setup: self.name.clone(),
+                element: element.name().to_string(),
+            })?;
         map.eval(angle, radius).map_err(|source| MappingError::Fis {
             setup: self.name.clone(),
-            element: name.to_string(),
+            element: element.name().to_string(),
             source,
         })
     }
@@ -180,26 +194,27 @@ impl TrainedSetup {
             return Ok(None);
         }
         let mut fired = true;
-        let mut get = |name: &str| -> Result<f64> {
-            let v = self.eval_named(name, angle, radius)?;
+        let mut get = |element: ElementId| -> Result<f64> {
+            let v = self.eval_element(element, angle, radius)?;
             fired &= v.fired;
             Ok(v.value)
         };
         let out = if self.kind == SetupKind::Structured {
             let (s, c) = angle.sin_cos();
+            let mut f = |f: Factor| get(ElementId::Factor(f));
             let left = match m {
-                Matrix::Jt => Mat2::new(0.0, radius, get("kt21")?, get("kt22")?),
-                Matrix::BJinv => Mat2::new(get("bk11")?, get("bk12")?, get("bk21")?, get("bk22")?),
+                Matrix::Jt => Mat2::new(0.0, radius, f(Factor::Kt21)?, f(Factor::Kt22)?),
+                Matrix::BJinv => Mat2::new(
+                    f(Factor::Bk11)?,
+                    f(Factor::Bk12)?,
+                    f(Factor::Bk21)?,
+                    f(Factor::Bk22)?,
+                ),
             };
             left * rotation_neg(c, s)
         } else {
-            let mut a = [[0.0; 2]; 2];
-            for name in crate::element::MATRIX_ELEMENTS {
-                if let Some((r, c)) = element_index(name) {
-                    a[r][c] = get(name)?;
-                }
-            }
-            Mat2(a)
+            let [a, b, c, d] = ElementId::MATRIX;
+            Mat2::new(get(a)?, get(b)?, get(c)?, get(d)?)
         };
         Ok(Some((out, fired)))
     }
@@ -215,18 +230,18 @@ impl TrainedSetup {
     /// [`MappingError::MapInputs`].
     pub fn load_dir(dir: &Path, name: &str, kind: SetupKind) -> Result<Self> {
         let mut maps = Vec::new();
-        for &element in kind.element_names() {
+        for &element in kind.elements() {
             let path = dir.join(format!("{element}.fis"));
             if !path.is_file() {
                 return Err(MappingError::MissingMap {
                     path: path.display().to_string(),
                     setup: name.to_string(),
-                    element: element.to_string(),
+                    element: element.name().to_string(),
                 });
             }
             let (fis, _warnings) = read_fis_file(&path).map_err(|source| MappingError::Fis {
                 setup: name.to_string(),
-                element: element.to_string(),
+                element: element.name().to_string(),
                 source,
             })?;
             let inputs = infer_inputs(&path, kind, &fis)?;
@@ -246,7 +261,7 @@ impl TrainedSetup {
     pub fn write_dir(&self, dir: &Path) -> Result<()> {
         std::fs::create_dir_all(dir).map_err(|e| MappingError::io(dir, &e))?;
         for m in &self.maps {
-            write_atomic(&dir.join(format!("{}.fis", m.name)), &write_fis(m.fis()))?;
+            write_atomic(&dir.join(format!("{}.fis", m.element)), &write_fis(m.fis()))?;
         }
         Ok(())
     }
@@ -331,7 +346,7 @@ impl MapSet {
             .iter()
             .flat_map(|s| {
                 s.maps.iter().map(|m| {
-                    let rel = Path::new(&s.name).join(format!("{}.fis", m.name));
+                    let rel = Path::new(&s.name).join(format!("{}.fis", m.element));
                     (rel, write_fis(m.fis()))
                 })
             })

@@ -5,8 +5,9 @@ use std::collections::BTreeMap;
 use fuzzymap_arm::Arm;
 
 use crate::domain::{Domain, Polar};
-use crate::element::{matrix_element, ExactPoint, Matrix, SetupKind, MATRIX_ELEMENTS};
+use crate::element::{ExactPoint, Matrix, SetupKind};
 use crate::error::{MappingError, Result};
+use crate::ids::ElementId;
 use crate::mapset::TrainedSetup;
 
 /// The exact matrices on a grid of the domain (computed once, shared by every setup).
@@ -124,14 +125,14 @@ impl Acc {
     }
 }
 
-/// The error of every element map of `setup` over `grid`, by element name.
+/// The error of every element map of `setup` over `grid`, by element.
 ///
 /// # Errors
 /// [`MappingError::Fis`] when a map cannot be evaluated.
 pub fn element_errors(
     setup: &TrainedSetup,
     grid: &ExactGrid,
-) -> Result<BTreeMap<String, ErrorStats>> {
+) -> Result<BTreeMap<ElementId, ErrorStats>> {
     let mut out = BTreeMap::new();
     for map in &setup.maps {
         let mut acc = Acc::new();
@@ -140,19 +141,19 @@ pub fn element_errors(
                 .eval(p.angle, p.radius)
                 .map_err(|source| MappingError::Fis {
                     setup: setup.name.clone(),
-                    element: map.name.clone(),
+                    element: map.element.name().to_string(),
                     source,
                 })?;
-            let exact = p.element(setup.kind, &map.name).unwrap_or(f64::NAN);
+            let exact = p.element(setup.kind, map.element).unwrap_or(f64::NAN);
             acc.push(v.value, exact, (p.angle, p.radius), v.fired);
         }
-        out.insert(map.name.clone(), acc.finish());
+        out.insert(map.element, acc.finish());
     }
     Ok(out)
 }
 
 /// The error of each element of the matrix `m` that `setup` provides (for a structured setup:
-/// the rebuilt Jᵀ or B J⁻¹), by element name `11` … `22`; `None` if it does not provide `m`.
+/// the rebuilt Jᵀ or B J⁻¹), by element 11 … 22; `None` if it does not provide `m`.
 ///
 /// # Errors
 /// [`MappingError::Fis`].
@@ -160,7 +161,7 @@ pub(crate) fn matrix_errors(
     setup: &TrainedSetup,
     m: Matrix,
     grid: &ExactGrid,
-) -> Result<Option<BTreeMap<String, ErrorStats>>> {
+) -> Result<Option<BTreeMap<ElementId, ErrorStats>>> {
     if !setup.kind.matrices().contains(&m) {
         return Ok(None);
     }
@@ -173,17 +174,15 @@ pub(crate) fn matrix_errors(
             return Ok(None);
         };
         let exact = p.matrix(m);
-        for (k, name) in MATRIX_ELEMENTS.iter().enumerate() {
-            let a = matrix_element(&mapped, name).unwrap_or(f64::NAN);
-            let e = matrix_element(&exact, name).unwrap_or(f64::NAN);
-            acc[k].push(a, e, (p.angle, p.radius), fired);
+        for (k, e) in crate::Element::ALL.into_iter().enumerate() {
+            acc[k].push(e.of(&mapped), e.of(&exact), (p.angle, p.radius), fired);
         }
     }
     Ok(Some(
-        MATRIX_ELEMENTS
-            .iter()
+        ElementId::MATRIX
+            .into_iter()
             .zip(acc)
-            .map(|(n, a)| (n.to_string(), a.finish()))
+            .map(|(id, a)| (id, a.finish()))
             .collect(),
     ))
 }

@@ -11,6 +11,7 @@ use crate::cost::{map_cost, MapCost};
 use crate::domain::Domain;
 use crate::element::{Matrix, SetupKind};
 use crate::error::Result;
+use crate::ids::ElementId;
 use crate::mapset::{ElementMap, MapSet, TrainedSetup};
 use crate::metrics::{element_errors, matrix_errors, ErrorStats, ExactGrid};
 use crate::stability::{margin_along, setup_margins, Margin};
@@ -58,18 +59,18 @@ pub struct SetupReport {
     /// What it maps.
     pub kind: SetupKind,
     /// Per element map: its error over the evaluation grid.
-    pub errors: BTreeMap<String, ErrorStats>,
+    pub errors: BTreeMap<ElementId, ErrorStats>,
     /// Structured setups: the errors of the rebuilt Jᵀ and B J⁻¹, per element `11` … `22`.
-    pub rebuilt: Vec<(Matrix, BTreeMap<String, ErrorStats>)>,
+    pub rebuilt: Vec<(Matrix, BTreeMap<ElementId, ErrorStats>)>,
     /// Per element map: its evaluation cost.
-    pub cost: BTreeMap<String, MapCost>,
+    pub cost: BTreeMap<ElementId, MapCost>,
     /// The stability margins over the evaluation grid (Ψ2 for Jᵀ, Ψ1 for B J⁻¹).
     pub margins: Vec<Margin>,
     /// The margins along the caller's positions (empty when none were given).
     pub trajectory_margins: Vec<Margin>,
     /// Layout per element: (inputs, MFs, MF type, output type).
-    layout: BTreeMap<String, (String, String, String, String)>,
-    order: Vec<String>,
+    layout: BTreeMap<ElementId, (String, String, String, String)>,
+    order: Vec<ElementId>,
 }
 
 impl SetupReport {
@@ -151,9 +152,9 @@ impl MappingReport {
         let mut stab = Map::new();
         for s in &self.setups {
             let mut elems = Map::new();
-            for name in &s.order {
-                if let Some(e) = s.errors.get(name) {
-                    elems.insert(name.clone(), stats_json(e));
+            for id in &s.order {
+                if let Some(e) = s.errors.get(id) {
+                    elems.insert(id.name().to_string(), stats_json(e));
                 }
             }
             top.insert(s.name.clone(), Value::Object(elems));
@@ -176,14 +177,14 @@ impl MappingReport {
             let cost: Map<String, Value> = s
                 .cost
                 .iter()
-                .map(|(k, c)| (k.clone(), cost_json(c)))
+                .map(|(k, c)| (k.name().to_string(), cost_json(c)))
                 .collect();
             o.insert("cost".into(), Value::Object(cost));
             o.insert("total_cost".into(), cost_json(&s.total_cost()));
             for (m, errs) in &s.rebuilt {
                 let e: Map<String, Value> = errs
                     .iter()
-                    .map(|(k, v)| (k.clone(), stats_json(v)))
+                    .map(|(k, v)| (k.name().to_string(), stats_json(v)))
                     .collect();
                 o.insert(format!("rebuilt_{}", m.as_str()), Value::Object(e));
             }
@@ -251,10 +252,10 @@ impl MappingReport {
                     continue;
                 };
                 let p = refs
-                    .zip(crate::element::element_index(name))
+                    .zip(name.element())
                     .filter(|_| s.kind != SetupKind::Structured)
-                    .map_or("-".to_string(), |((_, e), (r, c))| {
-                        format!("{:.3}", e[2 * r + c])
+                    .map_or("-".to_string(), |((_, e), el)| {
+                        format!("{:.3}", e[el.index()])
                     });
                 let _ = writeln!(
                     t,
@@ -327,8 +328,8 @@ fn setup_report(
     let mut cost = BTreeMap::new();
     let mut lay = BTreeMap::new();
     for map in &s.maps {
-        cost.insert(map.name.clone(), map_cost(&s.name, map, cost_points)?);
-        lay.insert(map.name.clone(), layout(map));
+        cost.insert(map.element, map_cost(&s.name, map, cost_points)?);
+        lay.insert(map.element, layout(map));
     }
     let margins = setup_margins(s, grid)?;
     let mut trajectory_margins = Vec::new();
@@ -348,7 +349,7 @@ fn setup_report(
         margins,
         trajectory_margins,
         layout: lay,
-        order: s.maps.iter().map(|m| m.name.clone()).collect(),
+        order: s.maps.iter().map(|m| m.element).collect(),
     })
 }
 

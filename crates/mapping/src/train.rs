@@ -9,6 +9,7 @@ use crate::config::{Algorithm, ElementSettings, InputVar, MappingConfig};
 use crate::domain::{Domain, Polar};
 use crate::element::{ExactPoint, SetupKind};
 use crate::error::{MappingError, Result};
+use crate::ids::ElementId;
 use crate::mapset::{ElementMap, MapSet, TrainedSetup};
 
 /// Watches the training of a map set. Every method has a no-op default; implemented for `()`.
@@ -19,7 +20,7 @@ pub trait Progress: Sync {
         let _ = maps;
     }
     /// Called when the map of `setup`/`element` is trained.
-    fn on_map_trained(&self, setup: &str, element: &str) {
+    fn on_map_trained(&self, setup: &str, element: ElementId) {
         let _ = (setup, element);
     }
 }
@@ -32,7 +33,7 @@ pub struct TrainingSummary {
     /// The setup.
     pub setup: String,
     /// The element.
-    pub element: String,
+    pub element: ElementId,
     /// Epochs run (GUI epochs in editor mode).
     pub epochs: usize,
     /// Why training ended.
@@ -77,7 +78,7 @@ fn dataset(
     arm: &Arm<f64>,
     domain: &Domain,
     kind: SetupKind,
-    element: &str,
+    element: ElementId,
     inputs: &[InputVar],
     pts: &[Polar],
 ) -> Result<Dataset> {
@@ -95,7 +96,7 @@ fn dataset(
     }
     Dataset::new(inputs.len(), x, y).map_err(|source| MappingError::Anfis {
         setup: String::new(),
-        element: element.to_string(),
+        element: element.name().to_string(),
         source,
     })
 }
@@ -118,12 +119,12 @@ pub fn train_element(
     domain: &Domain,
     setup: &str,
     kind: SetupKind,
-    element: &str,
+    element: ElementId,
     s: &ElementSettings,
 ) -> Result<(ElementMap, TrainingSummary)> {
     let wrap = |source| MappingError::Anfis {
         setup: setup.to_string(),
-        element: element.to_string(),
+        element: element.name().to_string(),
         source,
     };
     let relabel = |e: MappingError| match e {
@@ -166,13 +167,13 @@ pub fn train_element(
         o.name = match kind {
             SetupKind::Jt => format!("jt_{element}"),
             SetupKind::BJinv => format!("bjinv_{element}"),
-            SetupKind::Structured => element.to_string(),
+            SetupKind::Structured => element.name().to_string(),
         };
     }
     let map = ElementMap::new(setup, element, s.inputs.clone(), fis)?;
     let summary = TrainingSummary {
         setup: setup.to_string(),
-        element: element.to_string(),
+        element,
         epochs: t.history.len(),
         termination: t.termination,
         best_trn: t.best_trn,
@@ -226,7 +227,7 @@ pub fn train_setups(
                 expected: "jt, jt_2d, bjinv_accurate, bjinv_lowcost or structured",
             });
         };
-        for &element in kind.element_names() {
+        for &element in kind.elements() {
             jobs.push((setup, kind, element, sc.element(element)));
         }
     }
@@ -234,8 +235,8 @@ pub fn train_setups(
     let trained: Vec<(ElementMap, TrainingSummary)> = jobs
         .par_iter()
         .map(|(setup, kind, element, s)| {
-            let r = train_element(arm, &domain, setup, *kind, element, s);
-            progress.on_map_trained(setup, element);
+            let r = train_element(arm, &domain, setup, *kind, *element, s);
+            progress.on_map_trained(setup, *element);
             r
         })
         .collect::<Result<_>>()?;

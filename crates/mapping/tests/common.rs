@@ -109,7 +109,7 @@ pub(crate) fn exact_setup(
     let [na, nr] = domain.eval_points;
     let (angles, radii) = domain.axes([na, nr]);
     let maps = kind
-        .element_names()
+        .elements()
         .iter()
         .map(|&el| {
             let exact = |a: f64, r: f64| {

@@ -1,5 +1,6 @@
 //! Training every setup with the defaults gives errors in a sane range, and margins that hold.
 
+use fuzzymap_mapping::ElementId;
 use fuzzymap_mapping::{train_all, Domain, MappingConfig, MappingReport};
 
 use crate::common::arm;
@@ -36,8 +37,11 @@ fn default_setups_train_to_sane_errors() {
     // The angle-only Jᵀ cannot do better than the radius spread of −y = −r sin θ allows: its
     // RMS error is of the order of the paper's Table 3 (0.040 0.040 0.024 0.046).
     let jt = report.setup("jt").unwrap();
-    for (el, paper) in [("11", 0.040), ("12", 0.040), ("21", 0.024), ("22", 0.046)] {
-        let rms = jt.errors[el].rms_error;
+    for (el, paper) in ElementId::MATRIX
+        .into_iter()
+        .zip([0.040, 0.040, 0.024, 0.046])
+    {
+        let rms = jt.errors[&el].rms_error;
         assert!(
             (rms - paper).abs() < 0.3 * paper,
             "jt/{el}: {rms} vs {paper}"

@@ -182,9 +182,9 @@ fn directory(dir: &Path, lang: Lang, name: Option<&str>) -> Result<Vec<(String, 
                         .iter()
                         .map(|m| {
                             (
-                                m.name.as_str(),
+                                m.element.name(),
                                 m.fis(),
-                                provenance(&s.name, &m.name, &m.inputs),
+                                provenance(&s.name, m.element.name(), &m.inputs),
                             )
                         })
                         .collect(),
@@ -201,8 +201,8 @@ fn directory(dir: &Path, lang: Lang, name: Option<&str>) -> Result<Vec<(String, 
             let mut files = Vec::new();
             for s in &set.setups {
                 for m in &s.maps {
-                    let n = format!("{}_{}", s.name, m.name);
-                    let from = provenance(&s.name, &m.name, &m.inputs);
+                    let n = format!("{}_{}", s.name, m.element);
+                    let from = provenance(&s.name, m.element.name(), &m.inputs);
                     let c = c_map(&n, m.fis(), &from)
                         .with_context(|| format!("{}: exporting as `{n}`", from.source))?;
                     files.push((format!("{n}.h"), c.header));

@@ -58,7 +58,7 @@ impl Progress for StderrProgress {
     fn on_start(&self, maps: usize) {
         errln!("training {maps} fuzzy maps…");
     }
-    fn on_map_trained(&self, setup: &str, element: &str) {
+    fn on_map_trained(&self, setup: &str, element: fuzzymap_mapping::ElementId) {
         errln!("  trained {setup}/{element}");
     }
 }

@@ -66,7 +66,7 @@ impl fuzzymap_mapping::Progress for Bar {
             b.set_length(maps as u64);
         }
     }
-    fn on_map_trained(&self, setup: &str, element: &str) {
+    fn on_map_trained(&self, setup: &str, element: fuzzymap_mapping::ElementId) {
         if let Some(b) = &self.0 {
             b.set_message(format!("{setup}/{element}"));
             b.inc(1);
@@ -143,7 +143,7 @@ fn training_json(summaries: &[TrainingSummary]) -> serde_json::Value {
             .or_insert_with(|| serde_json::Value::Object(serde_json::Map::new()));
         if let serde_json::Value::Object(o) = entry {
             o.insert(
-                s.element.clone(),
+                s.element.name().to_owned(),
                 serde_json::json!({
                     "epochs": s.epochs,
                     "termination": format!("{:?}", s.termination),
@@ -169,7 +169,8 @@ fn checking_table(summaries: &[TrainingSummary]) -> String {
         let Some((epoch, rmse)) = s.best_chk else {
             continue;
         };
-        let paper = paper_map_error(&s.setup, &s.element).map_or("-".into(), |v| format!("{v:.3}"));
+        let paper =
+            paper_map_error(&s.setup, s.element.name()).map_or("-".into(), |v| format!("{v:.3}"));
         t.push_str(&format!(
             "  {:<15} {:<5} {rmse:>11.4e} (epoch {epoch:>4})  paper {paper}\n",
             s.setup, s.element

@@ -8,8 +8,9 @@ use fuzzymap_mapping::{train_setups, MapSet, TrainedSetup};
 use fuzzymap_real::Real;
 
 use crate::error::{ExperimentError, Result, ResultExt};
-use crate::ids::{ControllerId, Element, Factor, SetupId};
+use crate::ids::{ControllerId, SetupId};
 use crate::load::{ControllerGains, Experiment};
+use fuzzymap_mapping::{ElementId, Factor};
 
 /// The setups the FMT controllers need.
 pub(crate) const SETUPS: [SetupId; 4] = [
@@ -53,8 +54,8 @@ fn setup(maps: &MapSet, id: SetupId) -> Result<&TrainedSetup> {
     })
 }
 
-fn evaluator<R: Real>(setup: &TrainedSetup, element: &str) -> Result<Evaluator<R>> {
-    let map = setup.map(element).ok_or_else(|| {
+fn evaluator<R: Real>(setup: &TrainedSetup, element: ElementId) -> Result<Evaluator<R>> {
+    let map = setup.element_map(element).ok_or_else(|| {
         ExperimentError::invalid(
             format!("maps.{}", setup.name),
             format!("no map `{element}`"),
@@ -66,12 +67,12 @@ fn evaluator<R: Real>(setup: &TrainedSetup, element: &str) -> Result<Evaluator<R
 }
 
 fn four<R: Real>(setup: &TrainedSetup) -> Result<[Evaluator<R>; 4]> {
-    let [a, b, c, d] = Element::ALL;
+    let [a, b, c, d] = ElementId::MATRIX;
     Ok([
-        evaluator(setup, a.name())?,
-        evaluator(setup, b.name())?,
-        evaluator(setup, c.name())?,
-        evaluator(setup, d.name())?,
+        evaluator(setup, a)?,
+        evaluator(setup, b)?,
+        evaluator(setup, c)?,
+        evaluator(setup, d)?,
     ])
 }
 
@@ -90,7 +91,7 @@ impl<R: Real> ControllerMaps<R> {
     pub(crate) fn new(maps: &MapSet) -> Result<Self> {
         let jt = setup(maps, SetupId::Jt)?;
         let s = setup(maps, SetupId::Structured)?;
-        let f = |x: Factor| evaluator(s, x.name());
+        let f = |x: Factor| evaluator(s, ElementId::Factor(x));
         Ok(ControllerMaps {
             lowcost: fmt(jt, setup(maps, SetupId::BjinvLowcost)?)?,
             accurate: fmt(jt, setup(maps, SetupId::BjinvAccurate)?)?,

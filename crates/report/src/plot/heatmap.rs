@@ -115,6 +115,77 @@ fn title_lines(title: &str, width: f64) -> Vec<String> {
     vec![words[..split].join(" "), words[split..].join(" ")]
 }
 
+/// The colour of value `z` on `scale` over (zmin, zmax) (grey where not finite).
+fn colour(scale: Scale, (zmin, zmax): (f64, f64), z: f64) -> (u8, u8, u8) {
+    if !z.is_finite() {
+        return (200, 200, 200);
+    }
+    let u = (z - zmin) / (zmax - zmin);
+    match scale {
+        Scale::Sequential => viridis(u),
+        Scale::Diverging => diverging(u),
+    }
+}
+
+/// The plot area in chart units: left, top, width, height.
+fn plot_area() -> (f64, f64, f64, f64) {
+    let (w, h) = (f64::from(SIZE.0), f64::from(SIZE.1));
+    (LEFT, TOP, w - LEFT - RIGHT, h - TOP - BOTTOM)
+}
+
+/// The angle and radius axes: ticks, tick labels and descriptions.
+fn axes(svg: &mut Svg, s: &Surface) {
+    let (_, _, pw, ph) = plot_area();
+    let h = f64::from(SIZE.1);
+    let (na, nr) = (s.angle_deg.len(), s.radius_m.len());
+    let (a0, a1) = span(&s.angle_deg);
+    let (r0, r1) = span(&s.radius_m);
+    let xt = nice_ticks(s.angle_deg[0], s.angle_deg[na - 1], 4);
+    let xstep = xt.get(1).zip(xt.first()).map_or(1.0, |(b, a)| b - a);
+    for &t in &xt {
+        let x = LEFT + (t - a0) / (a1 - a0) * pw;
+        svg.line((x, TOP + ph), (x, TOP + ph + 4.0), "#666", 1.0);
+        let label = tick_label(t, xstep);
+        svg.text(x, TOP + ph + 19.0, TEXT, Anchor::Middle, &label);
+    }
+    let yt = nice_ticks(s.radius_m[0], s.radius_m[nr - 1], 4);
+    let ystep = yt.get(1).zip(yt.first()).map_or(1.0, |(b, a)| b - a);
+    for &t in &yt {
+        let y = TOP + ph - (t - r0) / (r1 - r0) * ph;
+        svg.line((LEFT - 4.0, y), (LEFT, y), "#666", 1.0);
+        let label = tick_label(t, ystep);
+        svg.text(LEFT - 6.0, y + 5.0, TEXT, Anchor::End, &label);
+    }
+    let desc = "angle θ (°)";
+    svg.text(LEFT + pw / 2.0, h - 8.0, TEXT, Anchor::Middle, desc);
+    svg.vtext(15.0, TOP + ph / 2.0, "radius r (m)");
+}
+
+/// The colour bar right of the plot area, with its ticks.
+fn colour_bar(svg: &mut Svg, scale: Scale, (zmin, zmax): (f64, f64)) {
+    const STEPS: usize = 40;
+    let (_, _, pw, ph) = plot_area();
+    let bx = LEFT + pw + 8.0;
+    let dz = (zmax - zmin) / STEPS as f64;
+    for i in 0..STEPS {
+        let y = TOP + ph - (i + 1) as f64 * ph / STEPS as f64;
+        let c = hex(colour(scale, (zmin, zmax), zmin + dz * (i as f64 + 0.5)));
+        svg.rect((bx, y), (12.0, ph / STEPS as f64 + 0.3), &c, "none");
+    }
+    svg.rect((bx, TOP), (12.0, ph), "none", "#666");
+    let bt = nice_ticks(zmin, zmax, 5);
+    let bstep = bt
+        .get(1)
+        .zip(bt.first())
+        .map_or(zmax - zmin, |(b, a)| b - a);
+    for &t in &bt {
+        let y = TOP + ph - (t - zmin) / (zmax - zmin) * ph;
+        svg.line((bx + 12.0, y), (bx + 15.0, y), "#666", 1.0);
+        let label = tick_label(t, bstep);
+        svg.text(bx + 17.0, y + 5.0, TEXT, Anchor::Start, &label);
+    }
+}
+
 /// One heat-map panel of `s` (x: angle in degrees, y: radius in m) with its colour bar over
 /// `range` (values outside are drawn at its ends), as an SVG document. `note`, if not empty,
 /// is written under the title (e.g. "|e| < 1e-12: shown as 0").
@@ -129,40 +200,28 @@ pub(crate) fn heatmap(
     note: &str,
 ) -> Result<String> {
     check(id, s)?;
-    let (zmin, zmax) = if zmax > zmin {
+    let range = if zmax > zmin {
         (zmin, zmax)
     } else {
         (zmin - 0.5, zmin + 0.5)
-    };
-    let color = |z: f64| {
-        if !z.is_finite() {
-            return (200, 200, 200);
-        }
-        let u = (z - zmin) / (zmax - zmin);
-        match scale {
-            Scale::Sequential => viridis(u),
-            Scale::Diverging => diverging(u),
-        }
     };
     let (na, nr) = (s.angle_deg.len(), s.radius_m.len());
     // The PNG's rows run from the largest radius (top) down.
     let rgb: Vec<(u8, u8, u8)> = (0..nr)
         .rev()
         .flat_map(|ir| (0..na).map(move |ia| ir * na + ia))
-        .map(|k| color(s.z[k]))
+        .map(|k| colour(scale, range, s.z[k]))
         .collect();
     let png = png_rgb(na, &rgb).map_err(crate::error::draw_err(id))?;
     let uri = format!("data:image/png;base64,{}", base64(&png));
-    let (w, h) = (f64::from(SIZE.0), f64::from(SIZE.1));
-    let (pw, ph) = (w - LEFT - RIGHT, h - TOP - BOTTOM);
-    let (a0, a1) = span(&s.angle_deg);
-    let (r0, r1) = span(&s.radius_m);
+    let w = f64::from(SIZE.0);
+    let (_, _, pw, ph) = plot_area();
     let title = if s.unit.is_empty() {
         s.title.clone()
     } else {
         format!("{} ({})", s.title, s.unit)
     };
-    let mut svg = Svg::new(w, h, &title);
+    let mut svg = Svg::new(w, f64::from(SIZE.1), &title);
     for (k, line) in title_lines(&title, w - 6.0).iter().enumerate() {
         svg.text(w / 2.0, 18.0 + 19.0 * k as f64, TEXT, Anchor::Middle, line);
     }
@@ -171,66 +230,8 @@ pub(crate) fn heatmap(
         svg.text(LEFT + pw / 2.0, TOP + ph / 2.0, TEXT, Anchor::Middle, note);
     }
     svg.rect((LEFT, TOP), (pw, ph), "none", "#666");
-    let xt = nice_ticks(s.angle_deg[0], s.angle_deg[na - 1], 4);
-    let xstep = xt.get(1).zip(xt.first()).map_or(1.0, |(b, a)| b - a);
-    for &t in &xt {
-        let x = LEFT + (t - a0) / (a1 - a0) * pw;
-        svg.line((x, TOP + ph), (x, TOP + ph + 4.0), "#666", 1.0);
-        svg.text(
-            x,
-            TOP + ph + 19.0,
-            TEXT,
-            Anchor::Middle,
-            &tick_label(t, xstep),
-        );
-    }
-    let yt = nice_ticks(s.radius_m[0], s.radius_m[nr - 1], 4);
-    let ystep = yt.get(1).zip(yt.first()).map_or(1.0, |(b, a)| b - a);
-    for &t in &yt {
-        let y = TOP + ph - (t - r0) / (r1 - r0) * ph;
-        svg.line((LEFT - 4.0, y), (LEFT, y), "#666", 1.0);
-        svg.text(
-            LEFT - 6.0,
-            y + 5.0,
-            TEXT,
-            Anchor::End,
-            &tick_label(t, ystep),
-        );
-    }
-    svg.text(
-        LEFT + pw / 2.0,
-        h - 8.0,
-        TEXT,
-        Anchor::Middle,
-        "angle θ (°)",
-    );
-    svg.vtext(15.0, TOP + ph / 2.0, "radius r (m)");
-    // Colour bar.
-    let bx = LEFT + pw + 8.0;
-    const STEPS: usize = 40;
-    let dz = (zmax - zmin) / STEPS as f64;
-    for i in 0..STEPS {
-        let y = TOP + ph - (i + 1) as f64 * ph / STEPS as f64;
-        let c = hex(color(zmin + dz * (i as f64 + 0.5)));
-        svg.rect((bx, y), (12.0, ph / STEPS as f64 + 0.3), &c, "none");
-    }
-    svg.rect((bx, TOP), (12.0, ph), "none", "#666");
-    let bt = nice_ticks(zmin, zmax, 5);
-    let bstep = bt
-        .get(1)
-        .zip(bt.first())
-        .map_or(zmax - zmin, |(b, a)| b - a);
-    for &t in &bt {
-        let y = TOP + ph - (t - zmin) / (zmax - zmin) * ph;
-        svg.line((bx + 12.0, y), (bx + 15.0, y), "#666", 1.0);
-        svg.text(
-            bx + 17.0,
-            y + 5.0,
-            TEXT,
-            Anchor::Start,
-            &tick_label(t, bstep),
-        );
-    }
+    axes(&mut svg, s);
+    colour_bar(&mut svg, scale, range);
     Ok(svg.finish())
 }
 

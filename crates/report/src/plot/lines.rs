@@ -148,22 +148,18 @@ fn legend_layout<'a>(lines: &'a [Line<'a>], w: f64) -> Vec<Vec<&'a Line<'a>>> {
     rows
 }
 
-/// Draws `lines` as an SVG document.
-pub(crate) fn line_chart(c: &Chart<'_>, lines: &[Line<'_>]) -> String {
-    let (w, h) = (f64::from(c.size.0), f64::from(c.size.1));
-    let legend = legend_layout(lines, w);
-    let top = 30.0 + LEGEND_ROW * legend.len() as f64 + 6.0;
-    let (pw, ph) = (w - LEFT - RIGHT, h - top - BOTTOM);
-    let mut pts: Vec<Vec<(f64, f64)>> = lines
+/// The points of each line in data units (ordinates scaled, and as log10 on a log axis is
+/// applied later): a path keeps at most ~4000 points, a time series the samples inside the x
+/// range, downsampled to twice the plot width.
+fn line_points(c: &Chart<'_>, lines: &[Line<'_>], pw: f64) -> Vec<Vec<(f64, f64)>> {
+    lines
         .iter()
         .map(|l| {
+            let n = l.x.len().min(l.y.len());
             let raw = if c.path {
-                let n = l.x.len().min(l.y.len());
                 let stride = (n / 4000).max(1);
                 (0..n).step_by(stride).map(|i| (l.x[i], l.y[i])).collect()
             } else {
-                // A time series: keep the samples inside the x range, then downsample.
-                let n = l.x.len().min(l.y.len());
                 let (lo, hi) = c.x_range.map_or((0, n), |(a, b)| {
                     (
                         l.x[..n].partition_point(|x| *x < a),
@@ -174,8 +170,13 @@ pub(crate) fn line_chart(c: &Chart<'_>, lines: &[Line<'_>]) -> String {
             };
             raw.into_iter().map(|(x, y)| (x, y * c.y.scale)).collect()
         })
-        .collect();
-    // Ranges.
+        .collect()
+}
+
+/// The axes' ranges `((x0, x1), (y0, y1))`. On a log axis the ordinates of `pts` become
+/// log10 (clamped to the bottom decade) and the y range is in decades; a path gets equal
+/// scales on both axes.
+fn ranges(c: &Chart<'_>, pts: &mut [Vec<(f64, f64)>], (pw, ph): (f64, f64)) -> Ranges {
     let (mut x0, mut x1) = c
         .x_range
         .unwrap_or_else(|| value_range(pts.iter().flatten().map(|p| &p.0), 0.0));
@@ -208,11 +209,34 @@ pub(crate) fn line_chart(c: &Chart<'_>, lines: &[Line<'_>]) -> String {
             (x0, x1) = (m - half, m + half);
         }
     }
-    let px = |x: f64| LEFT + (x - x0) / (x1 - x0) * pw;
-    let py = |y: f64| top + ph - (y.clamp(y0, y1) - y0) / (y1 - y0) * ph;
+    ((x0, x1), (y0, y1))
+}
 
-    let mut s = Svg::new(w, h, c.title);
-    s.title(w / 2.0, 20.0, c.title);
+/// `((x0, x1), (y0, y1))` of a chart.
+type Ranges = ((f64, f64), (f64, f64));
+
+/// Data to chart coordinates.
+#[derive(Debug, Clone, Copy)]
+struct Frame {
+    top: f64,
+    pw: f64,
+    ph: f64,
+    x: (f64, f64),
+    y: (f64, f64),
+}
+
+impl Frame {
+    fn px(&self, x: f64) -> f64 {
+        LEFT + (x - self.x.0) / (self.x.1 - self.x.0) * self.pw
+    }
+    fn py(&self, y: f64) -> f64 {
+        let (y0, y1) = self.y;
+        self.top + self.ph - (y.clamp(y0, y1) - y0) / (y1 - y0) * self.ph
+    }
+}
+
+/// The legend rows above the plot.
+fn draw_legend(s: &mut Svg, legend: &[Vec<&Line<'_>>]) {
     for (k, row) in legend.iter().enumerate() {
         let y = 30.0 + LEGEND_ROW * k as f64 + 12.0;
         let mut x = LEFT;
@@ -228,60 +252,67 @@ pub(crate) fn line_chart(c: &Chart<'_>, lines: &[Line<'_>]) -> String {
             x += 28.0 + text_width(l.label, TEXT) + LEGEND_GAP;
         }
     }
-    // Grid and ticks.
-    let grid = "#e6e6e6";
-    let xt = nice_ticks(x0, x1, ((pw / 80.0) as usize).max(2));
+}
+
+const GRID: &str = "#e6e6e6";
+
+/// Vertical grid lines and x tick labels.
+fn draw_x_ticks(s: &mut Svg, f: &Frame) {
+    let (x0, x1) = f.x;
+    let xt = nice_ticks(x0, x1, ((f.pw / 80.0) as usize).max(2));
     let xstep = xt.get(1).zip(xt.first()).map_or(x1 - x0, |(b, a)| b - a);
     for &t in &xt {
-        s.line((px(t), top), (px(t), top + ph), grid, 1.0);
-        s.text(
-            px(t),
-            top + ph + 19.0,
-            TEXT,
-            Anchor::Middle,
-            &tick_label(t, xstep),
-        );
+        s.line((f.px(t), f.top), (f.px(t), f.top + f.ph), GRID, 1.0);
+        let label = tick_label(t, xstep);
+        s.text(f.px(t), f.top + f.ph + 19.0, TEXT, Anchor::Middle, &label);
     }
-    if c.y.log {
+}
+
+/// Horizontal grid lines and y tick labels: decades (with minor lines) on a log axis.
+fn draw_y_ticks(s: &mut Svg, f: &Frame, log: bool) {
+    let (y0, y1) = f.y;
+    let (right, ph) = (LEFT + f.pw, f.ph);
+    if log {
         let (a, b) = (y0 as i32, y1.floor() as i32);
         let every = ((b - a) / 6).max(1);
         for k in a..=b {
             for m in 2..10 {
                 let v = f64::from(k) + f64::from(m).log10();
                 if v < y1 {
-                    s.line((LEFT, py(v)), (LEFT + pw, py(v)), "#f3f3f3", 1.0);
+                    s.line((LEFT, f.py(v)), (right, f.py(v)), "#f3f3f3", 1.0);
                 }
             }
             if (k - a) % every == 0 {
-                s.line(
-                    (LEFT, py(f64::from(k))),
-                    (LEFT + pw, py(f64::from(k))),
-                    grid,
-                    1.0,
-                );
-                s.text(
-                    LEFT - 6.0,
-                    py(f64::from(k)) + 5.0,
-                    TEXT,
-                    Anchor::End,
-                    &decade_label(k),
-                );
+                let y = f.py(f64::from(k));
+                s.line((LEFT, y), (right, y), GRID, 1.0);
+                s.text(LEFT - 6.0, y + 5.0, TEXT, Anchor::End, &decade_label(k));
             }
         }
     } else {
         let yt = nice_ticks(y0, y1, ((ph / 45.0) as usize).max(2));
         let ystep = yt.get(1).zip(yt.first()).map_or(y1 - y0, |(b, a)| b - a);
         for &t in &yt {
-            s.line((LEFT, py(t)), (LEFT + pw, py(t)), grid, 1.0);
-            s.text(
-                LEFT - 6.0,
-                py(t) + 5.0,
-                TEXT,
-                Anchor::End,
-                &tick_label(t, ystep),
-            );
+            s.line((LEFT, f.py(t)), (right, f.py(t)), GRID, 1.0);
+            let label = tick_label(t, ystep);
+            s.text(LEFT - 6.0, f.py(t) + 5.0, TEXT, Anchor::End, &label);
         }
     }
+}
+
+/// Draws `lines` as an SVG document.
+pub(crate) fn line_chart(c: &Chart<'_>, lines: &[Line<'_>]) -> String {
+    let (w, h) = (f64::from(c.size.0), f64::from(c.size.1));
+    let legend = legend_layout(lines, w);
+    let top = 30.0 + LEGEND_ROW * legend.len() as f64 + 6.0;
+    let (pw, ph) = (w - LEFT - RIGHT, h - top - BOTTOM);
+    let mut pts = line_points(c, lines, pw);
+    let (x, y) = ranges(c, &mut pts, (pw, ph));
+    let f = Frame { top, pw, ph, x, y };
+    let mut s = Svg::new(w, h, c.title);
+    s.title(w / 2.0, 20.0, c.title);
+    draw_legend(&mut s, &legend);
+    draw_x_ticks(&mut s, &f);
+    draw_y_ticks(&mut s, &f, c.y.log);
     s.rect((LEFT, top), (pw, ph), "none", "#888");
     s.text(LEFT + pw / 2.0, h - 8.0, TEXT, Anchor::Middle, c.x_desc);
     s.vtext(16.0, top + ph / 2.0, c.y_desc);
@@ -289,7 +320,7 @@ pub(crate) fn line_chart(c: &Chart<'_>, lines: &[Line<'_>]) -> String {
         let screen: Vec<(f64, f64)> = p
             .iter()
             .filter(|(x, y)| x.is_finite() && y.is_finite())
-            .map(|&(x, y)| (px(x.clamp(x0, x1)), py(y)))
+            .map(|&(x, y)| (f.px(x.clamp(f.x.0, f.x.1)), f.py(y)))
             .collect();
         s.polyline(
             &screen,

@@ -191,7 +191,7 @@ fn setup_facts(maps: &MapSet) -> Vec<SetupFacts> {
                     l.input_mf.unwrap_or("—"),
                     l.output.unwrap_or("—"),
                     if s.maps.len() > 1 {
-                        format!(" for {}", m.name)
+                        format!(" for {}", m.element)
                     } else {
                         String::new()
                     }

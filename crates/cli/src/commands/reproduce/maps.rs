@@ -4,9 +4,7 @@
 use anyhow::Result;
 use fuzzymap_arm::Arm;
 use fuzzymap_experiment::SetupId;
-use fuzzymap_mapping::{
-    matrix_element, Domain, ElementMap, ExactPoint, MapSet, MappingReport, Matrix, MATRIX_ELEMENTS,
-};
+use fuzzymap_mapping::{Domain, Element, ElementMap, ExactPoint, MapSet, MappingReport, Matrix};
 use fuzzymap_report::{MapRow, MapSurfaces, MapTable, StabilityRow, Surface};
 
 /// Label of a setup's tables ([`fuzzymap_experiment::SETUPS`]; the name itself if unknown).
@@ -61,12 +59,12 @@ pub(super) fn map_tables(maps: &MapSet, report: &MappingReport) -> Vec<MapTable>
         let mut rows = Vec::new();
         if let Some(trained) = maps.setup(&s.name) {
             for map in &trained.maps {
-                let Some(e) = s.errors.get(&map.name) else {
+                let Some(e) = s.errors.get(&map.element) else {
                     continue;
                 };
                 let (inputs, mfs, input_mf, output_mf) = layout(map);
                 rows.push(MapRow {
-                    element: map.name.clone(),
+                    element: map.element.name().to_owned(),
                     inputs,
                     mfs,
                     input_mf,
@@ -162,15 +160,11 @@ pub(super) fn surfaces(
             points.push(ExactPoint::new(arm, domain.elbow, a, r)?);
         }
     }
-    let exact_z = |m: Matrix, name: &str| -> Vec<f64> {
-        points
-            .iter()
-            .map(|p| matrix_element(&p.matrix(m), name).unwrap_or(f64::NAN))
-            .collect()
-    };
+    let exact_z =
+        |m: Matrix, e: Element| -> Vec<f64> { points.iter().map(|p| e.of(&p.matrix(m))).collect() };
     let mut exact = Vec::new();
     for m in [Matrix::Jt, Matrix::BJinv] {
-        for name in MATRIX_ELEMENTS {
+        for name in Element::ALL {
             let title = format!("{} {name}", matrix_label(m));
             exact.push(surface(title, m, &angles, &radii, exact_z(m, name)));
         }
@@ -183,18 +177,14 @@ pub(super) fn surfaces(
                 values.push(s.mapped(m, p.angle, p.radius)?.map(|(v, _)| v));
             }
             let mut elements = Vec::new();
-            for name in MATRIX_ELEMENTS {
+            for name in Element::ALL {
                 let z = values
                     .iter()
-                    .map(|v| {
-                        v.as_ref()
-                            .and_then(|v| matrix_element(v, name))
-                            .unwrap_or(f64::NAN)
-                    })
+                    .map(|v| v.as_ref().map_or(f64::NAN, |v| name.of(v)))
                     .collect();
                 let title = format!("{} {name}", matrix_label(m));
                 elements.push((
-                    surface(name.to_owned(), m, &angles, &radii, z),
+                    surface(name.name().to_owned(), m, &angles, &radii, z),
                     surface(title, m, &angles, &radii, exact_z(m, name)),
                 ));
             }

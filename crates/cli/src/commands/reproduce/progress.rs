@@ -69,7 +69,7 @@ impl fuzzymap_mapping::Progress for Progress {
         self.maps_done.store(0, Ordering::Relaxed);
     }
 
-    fn on_map_trained(&self, setup: &str, element: &str) {
+    fn on_map_trained(&self, setup: &str, element: fuzzymap_mapping::ElementId) {
         let done = self.maps_done.fetch_add(1, Ordering::Relaxed) + 1;
         let total = self.maps_total.load(Ordering::Relaxed);
         if let Some(b) = &self.bar {
