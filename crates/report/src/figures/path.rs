@@ -2,84 +2,56 @@
 //! magnified, x(t), y(t) and e(t).
 
 use crate::context::ControllerRole;
-use crate::data::ReportData;
+use crate::data::{ReportData, TimeSeries};
 use crate::figures::tracking::HALF;
 use crate::figures::Figure;
 use crate::plot::{line_chart, palette, Chart, Line, YAxis};
 use crate::text::{mm, paper_mm};
+use plotters::style::RGBColor;
 
 /// Size of the x–y panels (px).
 const SQUARE: (u32, u32) = (440, 440);
 
-pub(super) fn fig10(data: &ReportData) -> Option<Figure> {
-    let runs = &data.controllers;
-    let fuzzy = || runs.iter().filter(|r| r.role == ControllerRole::Fuzzy);
-    let run = fuzzy()
-        .find(|r| r.paper.is_some())
-        .or_else(|| fuzzy().next())?;
-    let s = &run.series;
-    let desired = plotters::style::RGBColor(185, 185, 185);
+/// A line of `width` px, solid.
+fn line<'a>(label: &'a str, x: &'a [f64], y: &'a [f64], color: RGBColor, width: f64) -> Line<'a> {
+    Line {
+        label,
+        x,
+        y,
+        color,
+        width,
+        dash: "",
+    }
+}
+
+/// The desired (wide, light grey) and simulated (thin) curves.
+const DESIRED: RGBColor = RGBColor(185, 185, 185);
+
+/// The panels of Fig. 10 for one run: the x–y path, a zoom on the error vector, x and y
+/// against time, and the position error.
+fn fig10_panels(s: &TimeSeries) -> Vec<String> {
     let sim = palette(3);
-    let pair = |xd: &'static str, x: &'static str| [(xd, desired, 5.0, ""), (x, sim, 1.0, "")];
-    let [d, m] = pair("desired p_d", "simulated p");
     let path = [
-        Line {
-            label: d.0,
-            x: &s.xd,
-            y: &s.yd,
-            color: d.1,
-            width: d.2,
-            dash: d.3,
-        },
-        Line {
-            label: m.0,
-            x: &s.x,
-            y: &s.y,
-            color: m.1,
-            width: m.2,
-            dash: m.3,
-        },
+        line("desired p_d", &s.xd, &s.yd, DESIRED, 5.0),
+        line("simulated p", &s.x, &s.y, sim, 1.0),
     ];
     let ex: Vec<f64> = s.x.iter().zip(&s.xd).map(|(a, b)| (a - b) * 1e3).collect();
     let ey: Vec<f64> = s.y.iter().zip(&s.yd).map(|(a, b)| (a - b) * 1e3).collect();
-    let err = [Line {
-        label: "",
-        x: &ex,
-        y: &ey,
-        color: sim,
-        width: 1.0,
-        dash: "",
-    }];
+    let err = [line("", &ex, &ey, sim, 1.0)];
     let over_time = |title: &str, y_desc: &str, a: &[f64], b: &[f64]| {
         let lines = [
-            Line {
-                label: "desired",
-                x: &s.t,
-                y: b,
-                color: desired,
-                width: 5.0,
-                dash: "",
-            },
-            Line {
-                label: "simulated",
-                x: &s.t,
-                y: a,
-                color: sim,
-                width: 1.0,
-                dash: "",
-            },
+            line("desired", &s.t, b, DESIRED, 5.0),
+            line("simulated", &s.t, a, sim, 1.0),
         ];
         line_chart(&Chart::new(title, ("t (s)", y_desc), HALF), &lines)
     };
-    let e = [Line {
-        label: "",
-        x: &s.t,
-        y: &s.e,
-        color: sim,
-        width: 1.2,
-        dash: "",
-    }];
-    let svgs = vec![
+    let e = [line("", &s.t, &s.e, sim, 1.2)];
+    let zoom = Chart::new(
+        "Zoom: error vector p − p_d",
+        ("x − x_d (mm)", "y − y_d (mm)"),
+        SQUARE,
+    );
+    vec![
         line_chart(
             &Chart {
                 path: true,
@@ -87,17 +59,7 @@ pub(super) fn fig10(data: &ReportData) -> Option<Figure> {
             },
             &path,
         ),
-        line_chart(
-            &Chart {
-                path: true,
-                ..Chart::new(
-                    "Zoom: error vector p − p_d",
-                    ("x − x_d (mm)", "y − y_d (mm)"),
-                    SQUARE,
-                )
-            },
-            &err,
-        ),
+        line_chart(&Chart { path: true, ..zoom }, &err),
         over_time("x and x_d", "x (m)", &s.x, &s.xd),
         over_time("y and y_d", "y (m)", &s.y, &s.yd),
         line_chart(
@@ -107,7 +69,16 @@ pub(super) fn fig10(data: &ReportData) -> Option<Figure> {
             },
             &e,
         ),
-    ];
+    ]
+}
+
+pub(super) fn fig10(data: &ReportData) -> Option<Figure> {
+    let runs = &data.controllers;
+    let fuzzy = || runs.iter().filter(|r| r.role == ControllerRole::Fuzzy);
+    let run = fuzzy()
+        .find(|r| r.paper.is_some())
+        .or_else(|| fuzzy().next())?;
+    let svgs = fig10_panels(&run.series);
     let paper = run
         .paper
         .as_ref()

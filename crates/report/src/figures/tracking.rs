@@ -35,6 +35,84 @@ fn max_abs(v: &[f64]) -> f64 {
     v.iter().fold(0.0_f64, |m, x| m.max(x.abs()))
 }
 
+/// The PD+MBT family panel and the zoom on each PD+FMT's difference from PD+MBT, pushed on
+/// `svgs`. Returns each difference's largest magnitude as text, and whether the PD+FMT curves
+/// coincide with PD+MBT's (no difference beyond a tenth of its largest error).
+fn family_panels(
+    runs: &[ControllerRun],
+    m: &ControllerRun,
+    fuzzy: &[&ControllerRun],
+    svgs: &mut Vec<String>,
+) -> (Vec<String>, bool) {
+    let family: Vec<&ControllerRun> = core::iter::once(m).chain(fuzzy.iter().copied()).collect();
+    let lines: Vec<Line<'_>> = family
+        .iter()
+        .enumerate()
+        .map(|(k, r)| line(runs, r, &r.series.e, k))
+        .collect();
+    let chart = Chart {
+        y: YAxis::linear(1e3),
+        ..Chart::new("The PD+MBT family", ("t (s)", "e (mm)"), HALF)
+    };
+    svgs.push(line_chart(&chart, &lines));
+    let d: Vec<(&ControllerRun, Vec<f64>)> = fuzzy
+        .iter()
+        .map(|f| (*f, minus(&f.series.e, &m.series.e)))
+        .collect();
+    let lines: Vec<Line<'_>> = d
+        .iter()
+        .enumerate()
+        .map(|(k, (r, v))| line(runs, r, v, k + 1))
+        .collect();
+    let zoom = Chart::new(
+        "Zoom: PD+FMT error minus PD+MBT's",
+        ("t (s)", "e − e_MBT (mm)"),
+        HALF,
+    );
+    let zoom = Chart {
+        y: YAxis::linear(1e3),
+        ..zoom
+    };
+    svgs.push(line_chart(&zoom, &lines));
+    let diffs = d
+        .iter()
+        .map(|(r, v)| format!("{} {}", r.short_label, mm(max_abs(v))))
+        .collect();
+    let largest = d.iter().map(|(_, v)| max_abs(v)).fold(0.0_f64, f64::max);
+    (diffs, largest <= 0.1 * max_abs(&m.series.e))
+}
+
+/// The caption's sentence on the zoom panel.
+fn zoom_sentence(diffs: &[String], coincide: bool) -> String {
+    if diffs.is_empty() {
+        return String::new();
+    }
+    let lie = if coincide {
+        " The PD+FMT curves lie on PD+MBT's (no difference beyond a tenth of its largest \
+         error), so"
+    } else {
+        ""
+    };
+    let the = if coincide { "the" } else { " The" };
+    format!(
+        "{lie}{the} third panel shows each PD+FMT's difference from PD+MBT, at most: {}.",
+        and_list(diffs)
+    )
+}
+
+/// The caption's sentence on the spikes: the start from rest and the trajectory's jumps.
+fn spikes_sentence(t: &crate::context::TrajectoryFacts) -> String {
+    let jumps = jump_times(t);
+    match (t.starts_with_velocity_error(), jumps.is_empty()) {
+        (true, false) => {
+            format!(" The spikes at t = 0 and {jumps} are the start from rest and the jump.")
+        }
+        (true, true) => " The spike at t = 0 is the start from rest.".to_owned(),
+        (false, false) => format!(" The spikes at {jumps} are the trajectory's jumps."),
+        (false, true) => String::new(),
+    }
+}
+
 pub(super) fn fig6(data: &ReportData) -> Figure {
     let runs = &data.controllers;
     let pd = with_role(runs, ControllerRole::Pd).next();
@@ -65,48 +143,10 @@ pub(super) fn fig6(data: &ReportData) -> Figure {
             "linear scale"
         ));
     }
-    let mut diffs = Vec::new();
-    let mut coincide = false;
-    if let (Some(m), false) = (mbt, fuzzy.is_empty()) {
-        let family: Vec<&ControllerRun> =
-            core::iter::once(m).chain(fuzzy.iter().copied()).collect();
-        let lines: Vec<Line<'_>> = family
-            .iter()
-            .enumerate()
-            .map(|(k, r)| line(runs, r, &r.series.e, k))
-            .collect();
-        svgs.push(line_chart(
-            &chart("The PD+MBT family", YAxis::linear(1e3)),
-            &lines,
-        ));
-        let d: Vec<(&ControllerRun, Vec<f64>)> = fuzzy
-            .iter()
-            .map(|f| (*f, minus(&f.series.e, &m.series.e)))
-            .collect();
-        let lines: Vec<Line<'_>> = d
-            .iter()
-            .enumerate()
-            .map(|(k, (r, v))| line(runs, r, v, k + 1))
-            .collect();
-        svgs.push(line_chart(
-            &Chart {
-                y: YAxis::linear(1e3),
-                ..Chart::new(
-                    "Zoom: PD+FMT error minus PD+MBT's",
-                    ("t (s)", "e − e_MBT (mm)"),
-                    HALF,
-                )
-            },
-            &lines,
-        ));
-        diffs = d
-            .iter()
-            .map(|(r, v)| format!("{} {}", r.short_label, mm(max_abs(v))))
-            .collect();
-        // "On PD+MBT's" when no difference exceeds a tenth of PD+MBT's largest error.
-        let largest = d.iter().map(|(_, v)| max_abs(v)).fold(0.0_f64, f64::max);
-        coincide = largest <= 0.1 * max_abs(&m.series.e);
-    }
+    let (diffs, coincide) = match (mbt, fuzzy.is_empty()) {
+        (Some(m), false) => family_panels(runs, m, &fuzzy, &mut svgs),
+        _ => (Vec::new(), false),
+    };
     let all: Vec<Line<'_>> = runs
         .iter()
         .enumerate()
@@ -116,31 +156,8 @@ pub(super) fn fig6(data: &ReportData) -> Figure {
         &chart("Every controller, logarithmic scale", YAxis::log(1e3)),
         &all,
     ));
-    let zoom = if diffs.is_empty() {
-        String::new()
-    } else {
-        let lie = if coincide {
-            " The PD+FMT curves lie on PD+MBT's (no difference beyond a tenth of its largest \
-             error), so"
-        } else {
-            ""
-        };
-        let the = if coincide { "the" } else { " The" };
-        format!(
-            "{lie}{the} third panel shows each PD+FMT's difference from PD+MBT, at most: {}.",
-            and_list(&diffs)
-        )
-    };
-    let t = &data.context.trajectory;
-    let jumps = jump_times(t);
-    let spikes = match (t.starts_with_velocity_error(), jumps.is_empty()) {
-        (true, false) => {
-            format!(" The spikes at t = 0 and {jumps} are the start from rest and the jump.")
-        }
-        (true, true) => " The spike at t = 0 is the start from rest.".to_owned(),
-        (false, false) => format!(" The spikes at {jumps} are the trajectory's jumps."),
-        (false, true) => String::new(),
-    };
+    let zoom = zoom_sentence(&diffs, coincide);
+    let spikes = spikes_sentence(&data.context.trajectory);
     Figure {
         id: "fig6".into(),
         title: "Fig. 6 — Trajectory tracking errors".into(),
