@@ -159,6 +159,44 @@ fn scales_sentence(panels: &[ElementPanels], unit: &str) -> String {
     s
 }
 
+/// How the panels are sampled, against the error tables' grid.
+fn grid_sentence(data: &ReportData, setups: &[&MapSurfaces]) -> String {
+    let grid = setups
+        .iter()
+        .flat_map(|m| m.elements.first())
+        .map(|(a, _)| [a.angle_deg.len(), a.radius_m.len()])
+        .next()
+        .unwrap_or([0, 0]);
+    let check = data.context.domain.check_grid;
+    if grid == check {
+        format!(
+            "sampled on the same {} × {} grid as the error tables, so each error panel's \
+             maximum is the table's",
+            grid[0], grid[1]
+        )
+    } else {
+        format!(
+            "sampled on a {} × {} grid, coarser than the tables' {} × {}: the tables' maxima \
+             can be larger than the panels show",
+            grid[0], grid[1], check[0], check[1]
+        )
+    }
+}
+
+/// Each setup's label with its inputs, MFs and rules, from the experiment.
+fn setup_descriptions(data: &ReportData, setups: &[&MapSurfaces]) -> Vec<String> {
+    setups
+        .iter()
+        .map(|m| {
+            let facts = data.context.setups.iter().find(|s| s.name == m.setup);
+            match facts {
+                Some(f) if !f.description.is_empty() => format!("{}: {}", m.label, f.description),
+                _ => m.label.clone(),
+            }
+        })
+        .collect()
+}
+
 fn figure(data: &ReportData, matrix: &str, setups: &[&MapSurfaces]) -> Result<Figure> {
     let (id, title, paper) = if matrix == "jt" {
         (
@@ -191,36 +229,8 @@ fn figure(data: &ReportData, matrix: &str, setups: &[&MapSurfaces]) -> Result<Fi
     } else {
         0
     };
-    let grid = setups
-        .iter()
-        .flat_map(|m| m.elements.first())
-        .map(|(a, _)| [a.angle_deg.len(), a.radius_m.len()])
-        .next()
-        .unwrap_or([0, 0]);
-    let check = data.context.domain.check_grid;
-    let same = if grid == check {
-        format!(
-            "sampled on the same {} × {} grid as the error tables, so each error panel's \
-             maximum is the table's",
-            grid[0], grid[1]
-        )
-    } else {
-        format!(
-            "sampled on a {} × {} grid, coarser than the tables' {} × {}: the tables' maxima \
-             can be larger than the panels show",
-            grid[0], grid[1], check[0], check[1]
-        )
-    };
-    let described: Vec<String> = setups
-        .iter()
-        .map(|m| {
-            let facts = data.context.setups.iter().find(|s| s.name == m.setup);
-            match facts {
-                Some(f) if !f.description.is_empty() => format!("{}: {}", m.label, f.description),
-                _ => m.label.clone(),
-            }
-        })
-        .collect();
+    let same = grid_sentence(data, setups);
+    let described = setup_descriptions(data, setups);
     let structured = data
         .context
         .setups

@@ -185,13 +185,20 @@ fn tau(r: &ControllerRun, k: usize) -> &[f64] {
 }
 
 /// The torque panels of Fig. 7.
-fn torque_panels(data: &ReportData) -> Vec<String> {
-    let runs = &data.controllers;
-    let base: Vec<&ControllerRun> = runs
-        .iter()
-        .filter(|r| r.role != ControllerRole::Fuzzy)
-        .collect();
-    let mut svgs = Vec::new();
+/// A time-series chart whose y axis is clipped to `range` (the data's when `None`).
+fn clipped<'a>(title: &'a str, y_desc: &'a str, range: Option<(f64, f64)>) -> Chart<'a> {
+    Chart {
+        y: YAxis {
+            scale: 1.0,
+            log: false,
+            range,
+        },
+        ..Chart::new(title, ("t (s)", y_desc), HALF)
+    }
+}
+
+/// τ1 and τ2 of the controllers other than PD+FMT, clipped to their central 99.6 %.
+fn clipped_torques(runs: &[ControllerRun], base: &[&ControllerRun], svgs: &mut Vec<String>) {
     for (k, title) in [
         (0, "τ1, central 99.6 % of samples"),
         (1, "τ2, central 99.6 % of samples"),
@@ -203,46 +210,34 @@ fn torque_panels(data: &ReportData) -> Vec<String> {
             .collect();
         let range = robust_range(base.iter().flat_map(|r| tau(r, k)).copied(), 0.002);
         let y_desc = if k == 0 { "τ1 (N m)" } else { "τ2 (N m)" };
-        svgs.push(line_chart(
-            &Chart {
-                y: YAxis {
-                    scale: 1.0,
-                    log: false,
-                    range,
-                },
-                ..Chart::new(title, ("t (s)", y_desc), HALF)
-            },
-            &lines,
-        ));
+        svgs.push(line_chart(&clipped(title, y_desc, range), &lines));
     }
-    if let Some(m) = with_role(runs, ControllerRole::ModelBased).next() {
-        let d: Vec<(&ControllerRun, Vec<f64>)> = with_role(runs, ControllerRole::Fuzzy)
-            .map(|f| (f, minus(&f.series.tau1, &m.series.tau1)))
-            .collect();
-        if !d.is_empty() {
-            let lines: Vec<Line<'_>> = d
-                .iter()
-                .enumerate()
-                .map(|(i, (r, v))| line(runs, r, v, i + 1))
-                .collect();
-            let range = robust_range(d.iter().flat_map(|(_, v)| v.iter().copied()), 0.002);
-            svgs.push(line_chart(
-                &Chart {
-                    y: YAxis {
-                        scale: 1.0,
-                        log: false,
-                        range,
-                    },
-                    ..Chart::new(
-                        "PD+FMT τ1 minus PD+MBT's (central 99.6 %)",
-                        ("t (s)", "Δτ1 (N m)"),
-                        HALF,
-                    )
-                },
-                &lines,
-            ));
-        }
+}
+
+/// Each PD+FMT's τ1 minus PD+MBT's, if there are both.
+fn torque_differences(runs: &[ControllerRun], svgs: &mut Vec<String>) {
+    let Some(m) = with_role(runs, ControllerRole::ModelBased).next() else {
+        return;
+    };
+    let d: Vec<(&ControllerRun, Vec<f64>)> = with_role(runs, ControllerRole::Fuzzy)
+        .map(|f| (f, minus(&f.series.tau1, &m.series.tau1)))
+        .collect();
+    if d.is_empty() {
+        return;
     }
+    let lines: Vec<Line<'_>> = d
+        .iter()
+        .enumerate()
+        .map(|(i, (r, v))| line(runs, r, v, i + 1))
+        .collect();
+    let range = robust_range(d.iter().flat_map(|(_, v)| v.iter().copied()), 0.002);
+    let title = "PD+FMT τ1 minus PD+MBT's (central 99.6 %)";
+    svgs.push(line_chart(&clipped(title, "Δτ1 (N m)", range), &lines));
+}
+
+/// The unclipped torques in a window after the start and around each jump (the peaks).
+fn unclipped_torques(data: &ReportData, base: &[&ControllerRun], svgs: &mut Vec<String>) {
+    let runs = &data.controllers;
     let peaks: Vec<Line<'_>> = base
         .iter()
         .flat_map(|r| [(r, 0), (r, 1)])
@@ -275,6 +270,19 @@ fn torque_panels(data: &ReportData) -> Vec<String> {
             &peaks,
         ));
     }
+}
+
+/// Fig. 7's torque panels: clipped torques, the PD+FMT differences, the unclipped peaks.
+fn torque_panels(data: &ReportData) -> Vec<String> {
+    let runs = &data.controllers;
+    let base: Vec<&ControllerRun> = runs
+        .iter()
+        .filter(|r| r.role != ControllerRole::Fuzzy)
+        .collect();
+    let mut svgs = Vec::new();
+    clipped_torques(runs, &base, &mut svgs);
+    torque_differences(runs, &mut svgs);
+    unclipped_torques(data, &base, &mut svgs);
     svgs
 }
 
