@@ -3,8 +3,9 @@
 use plotters::prelude::*;
 
 use super::FONT;
-use crate::data::TrajectoryFigure;
+use crate::data::{ArmPose, TrajectoryFigure};
 use crate::error::{draw_err, Result};
+use plotters::coord::types::RangedCoordf64;
 
 /// Size of the figure as displayed (px).
 const SIZE: (u32, u32) = (560, 540);
@@ -35,6 +36,31 @@ fn sector(f: &TrajectoryFigure) -> Vec<(f64, f64)> {
         })
     };
     arc(r1, false).chain(arc(r0, true)).collect()
+}
+
+/// The arm at each pose: links base–elbow–tip, joints as dots, the time beside the tip.
+fn draw_poses<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    poses: &[ArmPose],
+) -> core::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let arm = RGBColor(60, 60, 60);
+    for pose in poses {
+        let pts = vec![(0.0, 0.0), pose.elbow, pose.tip];
+        chart.draw_series(core::iter::once(PathElement::new(
+            pts,
+            arm.stroke_width(px(3)),
+        )))?;
+        chart.draw_series(
+            [(0.0, 0.0), pose.elbow, pose.tip]
+                .into_iter()
+                .map(|p| Circle::new(p, px(3), arm.filled())),
+        )?;
+        let label = format!("t = {:.1} s", pose.t);
+        chart.draw_series(core::iter::once(
+            EmptyElement::at(pose.tip) + Text::new(label, (spx(6), spx(-4)), (FONT, px(19))),
+        ))?;
+    }
+    Ok(())
 }
 
 /// Fig. 5 as an SVG document.
@@ -106,30 +132,7 @@ pub(crate) fn trajectory(id: &str, title: &str, f: &TrajectoryFigure) -> Result<
             .legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + spx(18), y)], blue.stroke_width(px(2)))
             });
-        let arm = RGBColor(60, 60, 60);
-        for pose in &f.poses {
-            let pts = vec![(0.0, 0.0), pose.elbow, pose.tip];
-            chart
-                .draw_series(core::iter::once(PathElement::new(
-                    pts,
-                    arm.stroke_width(px(3)),
-                )))
-                .map_err(&e)?;
-            chart
-                .draw_series(
-                    [(0.0, 0.0), pose.elbow, pose.tip]
-                        .into_iter()
-                        .map(|p| Circle::new(p, px(3), arm.filled())),
-                )
-                .map_err(&e)?;
-            let label = format!("t = {:.1} s", pose.t);
-            chart
-                .draw_series(core::iter::once(
-                    EmptyElement::at(pose.tip)
-                        + Text::new(label, (spx(6), spx(-4)), (FONT, px(19))),
-                ))
-                .map_err(&e)?;
-        }
+        draw_poses(&mut chart, &f.poses).map_err(&e)?;
         chart
             .configure_series_labels()
             .legend_area_size(px(26))
