@@ -8,7 +8,7 @@ use crate::figures::{run_color, Figure};
 use crate::plot::{bar_chart, line_chart, robust_range, Chart, Line, YAxis};
 use crate::text::{and_list, jump_times, mm, with_role};
 
-/// A half-width time chart (px): two side by side in 1180 px, little to scroll at 400 px.
+/// A half-width time chart (chart units): two side by side in 1180 px, scaled down at 400 px.
 pub(super) const HALF: (u32, u32) = (520, 300);
 /// Size of a statistic bar chart (px).
 const BAR: (u32, u32) = (380, 300);
