@@ -8,7 +8,7 @@ use crate::figures::{run_color, Figure};
 use crate::plot::{bar_chart, line_chart, robust_range, Chart, Line, YAxis};
 use crate::text::{and_list, jump_times, mm, with_role};
 
-/// A half-width time chart (px): two side by side in 1180 px, little to scroll at 400 px.
+/// A half-width time chart (chart units): two side by side in 1180 px, scaled down at 400 px.
 pub(super) const HALF: (u32, u32) = (520, 300);
 /// Size of a statistic bar chart (px).
 const BAR: (u32, u32) = (380, 300);
@@ -33,6 +33,84 @@ fn minus(a: &[f64], b: &[f64]) -> Vec<f64> {
 
 fn max_abs(v: &[f64]) -> f64 {
     v.iter().fold(0.0_f64, |m, x| m.max(x.abs()))
+}
+
+/// The PD+MBT family panel and the zoom on each PD+FMT's difference from PD+MBT, pushed on
+/// `svgs`. Returns each difference's largest magnitude as text, and whether the PD+FMT curves
+/// coincide with PD+MBT's (no difference beyond a tenth of its largest error).
+fn family_panels(
+    runs: &[ControllerRun],
+    m: &ControllerRun,
+    fuzzy: &[&ControllerRun],
+    svgs: &mut Vec<String>,
+) -> (Vec<String>, bool) {
+    let family: Vec<&ControllerRun> = core::iter::once(m).chain(fuzzy.iter().copied()).collect();
+    let lines: Vec<Line<'_>> = family
+        .iter()
+        .enumerate()
+        .map(|(k, r)| line(runs, r, &r.series.e, k))
+        .collect();
+    let chart = Chart {
+        y: YAxis::linear(1e3),
+        ..Chart::new("The PD+MBT family", ("t (s)", "e (mm)"), HALF)
+    };
+    svgs.push(line_chart(&chart, &lines));
+    let d: Vec<(&ControllerRun, Vec<f64>)> = fuzzy
+        .iter()
+        .map(|f| (*f, minus(&f.series.e, &m.series.e)))
+        .collect();
+    let lines: Vec<Line<'_>> = d
+        .iter()
+        .enumerate()
+        .map(|(k, (r, v))| line(runs, r, v, k + 1))
+        .collect();
+    let zoom = Chart::new(
+        "Zoom: PD+FMT error minus PD+MBT's",
+        ("t (s)", "e − e_MBT (mm)"),
+        HALF,
+    );
+    let zoom = Chart {
+        y: YAxis::linear(1e3),
+        ..zoom
+    };
+    svgs.push(line_chart(&zoom, &lines));
+    let diffs = d
+        .iter()
+        .map(|(r, v)| format!("{} {}", r.short_label, mm(max_abs(v))))
+        .collect();
+    let largest = d.iter().map(|(_, v)| max_abs(v)).fold(0.0_f64, f64::max);
+    (diffs, largest <= 0.1 * max_abs(&m.series.e))
+}
+
+/// The caption's sentence on the zoom panel.
+fn zoom_sentence(diffs: &[String], coincide: bool) -> String {
+    if diffs.is_empty() {
+        return String::new();
+    }
+    let lie = if coincide {
+        " The PD+FMT curves lie on PD+MBT's (no difference beyond a tenth of its largest \
+         error), so"
+    } else {
+        ""
+    };
+    let the = if coincide { "the" } else { " The" };
+    format!(
+        "{lie}{the} third panel shows each PD+FMT's difference from PD+MBT, at most: {}.",
+        and_list(diffs)
+    )
+}
+
+/// The caption's sentence on the spikes: the start from rest and the trajectory's jumps.
+fn spikes_sentence(t: &crate::context::TrajectoryFacts) -> String {
+    let jumps = jump_times(t);
+    match (t.starts_with_velocity_error(), jumps.is_empty()) {
+        (true, false) => {
+            format!(" The spikes at t = 0 and {jumps} are the start from rest and the jump.")
+        }
+        (true, true) => " The spike at t = 0 is the start from rest.".to_owned(),
+        (false, false) => format!(" The spikes at {jumps} are the trajectory's jumps."),
+        (false, true) => String::new(),
+    }
 }
 
 pub(super) fn fig6(data: &ReportData) -> Figure {
@@ -65,48 +143,10 @@ pub(super) fn fig6(data: &ReportData) -> Figure {
             "linear scale"
         ));
     }
-    let mut diffs = Vec::new();
-    let mut coincide = false;
-    if let (Some(m), false) = (mbt, fuzzy.is_empty()) {
-        let family: Vec<&ControllerRun> =
-            core::iter::once(m).chain(fuzzy.iter().copied()).collect();
-        let lines: Vec<Line<'_>> = family
-            .iter()
-            .enumerate()
-            .map(|(k, r)| line(runs, r, &r.series.e, k))
-            .collect();
-        svgs.push(line_chart(
-            &chart("The PD+MBT family", YAxis::linear(1e3)),
-            &lines,
-        ));
-        let d: Vec<(&ControllerRun, Vec<f64>)> = fuzzy
-            .iter()
-            .map(|f| (*f, minus(&f.series.e, &m.series.e)))
-            .collect();
-        let lines: Vec<Line<'_>> = d
-            .iter()
-            .enumerate()
-            .map(|(k, (r, v))| line(runs, r, v, k + 1))
-            .collect();
-        svgs.push(line_chart(
-            &Chart {
-                y: YAxis::linear(1e3),
-                ..Chart::new(
-                    "Zoom: PD+FMT error minus PD+MBT's",
-                    ("t (s)", "e − e_MBT (mm)"),
-                    HALF,
-                )
-            },
-            &lines,
-        ));
-        diffs = d
-            .iter()
-            .map(|(r, v)| format!("{} {}", r.short_label, mm(max_abs(v))))
-            .collect();
-        // "On PD+MBT's" when no difference exceeds a tenth of PD+MBT's largest error.
-        let largest = d.iter().map(|(_, v)| max_abs(v)).fold(0.0_f64, f64::max);
-        coincide = largest <= 0.1 * max_abs(&m.series.e);
-    }
+    let (diffs, coincide) = match (mbt, fuzzy.is_empty()) {
+        (Some(m), false) => family_panels(runs, m, &fuzzy, &mut svgs),
+        _ => (Vec::new(), false),
+    };
     let all: Vec<Line<'_>> = runs
         .iter()
         .enumerate()
@@ -116,31 +156,8 @@ pub(super) fn fig6(data: &ReportData) -> Figure {
         &chart("Every controller, logarithmic scale", YAxis::log(1e3)),
         &all,
     ));
-    let zoom = if diffs.is_empty() {
-        String::new()
-    } else {
-        let lie = if coincide {
-            " The PD+FMT curves lie on PD+MBT's (no difference beyond a tenth of its largest \
-             error), so"
-        } else {
-            ""
-        };
-        let the = if coincide { "the" } else { " The" };
-        format!(
-            "{lie}{the} third panel shows each PD+FMT's difference from PD+MBT, at most: {}.",
-            and_list(&diffs)
-        )
-    };
-    let t = &data.context.trajectory;
-    let jumps = jump_times(t);
-    let spikes = match (t.starts_with_velocity_error(), jumps.is_empty()) {
-        (true, false) => {
-            format!(" The spikes at t = 0 and {jumps} are the start from rest and the jump.")
-        }
-        (true, true) => " The spike at t = 0 is the start from rest.".to_owned(),
-        (false, false) => format!(" The spikes at {jumps} are the trajectory's jumps."),
-        (false, true) => String::new(),
-    };
+    let zoom = zoom_sentence(&diffs, coincide);
+    let spikes = spikes_sentence(&data.context.trajectory);
     Figure {
         id: "fig6".into(),
         title: "Fig. 6 — Trajectory tracking errors".into(),
@@ -168,13 +185,20 @@ fn tau(r: &ControllerRun, k: usize) -> &[f64] {
 }
 
 /// The torque panels of Fig. 7.
-fn torque_panels(data: &ReportData) -> Vec<String> {
-    let runs = &data.controllers;
-    let base: Vec<&ControllerRun> = runs
-        .iter()
-        .filter(|r| r.role != ControllerRole::Fuzzy)
-        .collect();
-    let mut svgs = Vec::new();
+/// A time-series chart whose y axis is clipped to `range` (the data's when `None`).
+fn clipped<'a>(title: &'a str, y_desc: &'a str, range: Option<(f64, f64)>) -> Chart<'a> {
+    Chart {
+        y: YAxis {
+            scale: 1.0,
+            log: false,
+            range,
+        },
+        ..Chart::new(title, ("t (s)", y_desc), HALF)
+    }
+}
+
+/// τ1 and τ2 of the controllers other than PD+FMT, clipped to their central 99.6 %.
+fn clipped_torques(runs: &[ControllerRun], base: &[&ControllerRun], svgs: &mut Vec<String>) {
     for (k, title) in [
         (0, "τ1, central 99.6 % of samples"),
         (1, "τ2, central 99.6 % of samples"),
@@ -186,46 +210,34 @@ fn torque_panels(data: &ReportData) -> Vec<String> {
             .collect();
         let range = robust_range(base.iter().flat_map(|r| tau(r, k)).copied(), 0.002);
         let y_desc = if k == 0 { "τ1 (N m)" } else { "τ2 (N m)" };
-        svgs.push(line_chart(
-            &Chart {
-                y: YAxis {
-                    scale: 1.0,
-                    log: false,
-                    range,
-                },
-                ..Chart::new(title, ("t (s)", y_desc), HALF)
-            },
-            &lines,
-        ));
+        svgs.push(line_chart(&clipped(title, y_desc, range), &lines));
     }
-    if let Some(m) = with_role(runs, ControllerRole::ModelBased).next() {
-        let d: Vec<(&ControllerRun, Vec<f64>)> = with_role(runs, ControllerRole::Fuzzy)
-            .map(|f| (f, minus(&f.series.tau1, &m.series.tau1)))
-            .collect();
-        if !d.is_empty() {
-            let lines: Vec<Line<'_>> = d
-                .iter()
-                .enumerate()
-                .map(|(i, (r, v))| line(runs, r, v, i + 1))
-                .collect();
-            let range = robust_range(d.iter().flat_map(|(_, v)| v.iter().copied()), 0.002);
-            svgs.push(line_chart(
-                &Chart {
-                    y: YAxis {
-                        scale: 1.0,
-                        log: false,
-                        range,
-                    },
-                    ..Chart::new(
-                        "PD+FMT τ1 minus PD+MBT's (central 99.6 %)",
-                        ("t (s)", "Δτ1 (N m)"),
-                        HALF,
-                    )
-                },
-                &lines,
-            ));
-        }
+}
+
+/// Each PD+FMT's τ1 minus PD+MBT's, if there are both.
+fn torque_differences(runs: &[ControllerRun], svgs: &mut Vec<String>) {
+    let Some(m) = with_role(runs, ControllerRole::ModelBased).next() else {
+        return;
+    };
+    let d: Vec<(&ControllerRun, Vec<f64>)> = with_role(runs, ControllerRole::Fuzzy)
+        .map(|f| (f, minus(&f.series.tau1, &m.series.tau1)))
+        .collect();
+    if d.is_empty() {
+        return;
     }
+    let lines: Vec<Line<'_>> = d
+        .iter()
+        .enumerate()
+        .map(|(i, (r, v))| line(runs, r, v, i + 1))
+        .collect();
+    let range = robust_range(d.iter().flat_map(|(_, v)| v.iter().copied()), 0.002);
+    let title = "PD+FMT τ1 minus PD+MBT's (central 99.6 %)";
+    svgs.push(line_chart(&clipped(title, "Δτ1 (N m)", range), &lines));
+}
+
+/// The unclipped torques in a window after the start and around each jump (the peaks).
+fn unclipped_torques(data: &ReportData, base: &[&ControllerRun], svgs: &mut Vec<String>) {
+    let runs = &data.controllers;
     let peaks: Vec<Line<'_>> = base
         .iter()
         .flat_map(|r| [(r, 0), (r, 1)])
@@ -258,6 +270,19 @@ fn torque_panels(data: &ReportData) -> Vec<String> {
             &peaks,
         ));
     }
+}
+
+/// Fig. 7's torque panels: clipped torques, the PD+FMT differences, the unclipped peaks.
+fn torque_panels(data: &ReportData) -> Vec<String> {
+    let runs = &data.controllers;
+    let base: Vec<&ControllerRun> = runs
+        .iter()
+        .filter(|r| r.role != ControllerRole::Fuzzy)
+        .collect();
+    let mut svgs = Vec::new();
+    clipped_torques(runs, &base, &mut svgs);
+    torque_differences(runs, &mut svgs);
+    unclipped_torques(data, &base, &mut svgs);
     svgs
 }
 
