@@ -10,7 +10,7 @@ use fuzzymap_control::{Gains, JointState};
 use fuzzymap_fis::NoFirePolicy;
 use fuzzymap_mapping::MappingConfig;
 use fuzzymap_sim::{
-    check_trajectory, Circle, CoulombModel, Eq19, InitialState, Line, Noise, Plant, PlantScales,
+    check_trajectory, Circle, CoulombModel, Eq19, Friction, InitialState, Line, Noise, Plant, PlantScales,
     SensorConfig, SimConfig, SimError, Simulator, Trajectory, VelocitySource, Waypoints,
 };
 
@@ -235,9 +235,23 @@ fn plant(arm: &ArmParams<f64>, raw: &RawPlant) -> Result<Plant> {
         },
         RawCoulomb::Sign => CoulombModel::Sign,
     };
+    let coulomb_nm = raw.coulomb_nm.unwrap_or([0.0, 0.0]);
+    let friction = Friction {
+        coulomb_nm,
+        // Absent: F_s = F_c, no Stribeck term.
+        static_nm: raw.static_friction_nm.unwrap_or(coulomb_nm),
+        stribeck_velocity_rad_s: raw
+            .stribeck_velocity_rad_s
+            .unwrap_or(Friction::default().stribeck_velocity_rad_s),
+        sign: model,
+    };
+    // 0 = no lag, like the other "0: none" keys of [plant].
+    let lag = raw.actuator_lag_s.filter(|&t| t != 0.0);
     Plant::new(params)
         .map_err(setting_error)?
-        .with_coulomb(raw.coulomb_nm.unwrap_or([0.0, 0.0]), model)
+        .with_friction(friction)
+        .map_err(setting_error)?
+        .with_actuator_lag(lag)
         .map_err(setting_error)
 }
 

@@ -63,6 +63,19 @@ fn plant_text(arm: &ArmParams<f64>, sim: &Simulator) -> String {
     if c[0] > 0.0 || c[1] > 0.0 {
         s.push_str(&format!("; Coulomb friction {} / {} N m", c[0], c[1]));
     }
+    let f = sim.plant().friction();
+    if f.static_nm != f.coulomb_nm {
+        s.push_str(&format!(
+            "; Stribeck: static friction {} / {} N m, v_s {} / {} rad/s",
+            f.static_nm[0],
+            f.static_nm[1],
+            f.stribeck_velocity_rad_s[0],
+            f.stribeck_velocity_rad_s[1]
+        ));
+    }
+    if let Some(t) = sim.plant().actuator().time_constant_s() {
+        s.push_str(&format!("; actuator lag {t} s"));
+    }
     s
 }
 

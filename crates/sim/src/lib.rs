@@ -2,6 +2,7 @@
 #![forbid(unsafe_code)]
 
 mod error;
+mod friction;
 mod metrics;
 mod observer;
 mod plant;
@@ -14,7 +15,8 @@ mod waypoints;
 pub use error::{Result, SimError};
 pub use metrics::{Metrics, MetricsCollector, WindowMetrics};
 pub use observer::{CsvLog, Observer, Recording, Sample, LOG_COLUMNS};
-pub use plant::{CoulombModel, Plant, PlantScales};
+pub use friction::{ActuatorLag, CoulombModel, Friction};
+pub use plant::{Plant, PlantScales};
 pub use rng::NormalRng;
 pub use sensor::{Noise, SensorConfig, VelocitySource};
 pub use sim::{InitialState, RunOutput, SimConfig, Simulator};

@@ -1,10 +1,12 @@
 //! The simulated arm: the rigid-body model of `fuzzymap-arm` (Eq. 1, 4, 5, 7), optional
-//! Coulomb friction, parameters that may differ from the controller's, classic RK4.
+//! Coulomb + Stribeck friction and actuator lag ([`crate::friction`]), parameters that may
+//! differ from the controller's, classic RK4.
 
 use fuzzymap_arm::{Arm, ArmParams, Vec2};
 use fuzzymap_control::JointState;
 
-use crate::error::{Result, SimError};
+use crate::error::Result;
+use crate::friction::{ActuatorLag, CoulombModel, Friction};
 
 /// Scale factors that make the plant differ from the model the controller uses.
 ///
@@ -55,77 +57,56 @@ impl PlantScales {
     }
 }
 
-/// How Coulomb friction τ_c = f_c · s(q̇) is shaped.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum CoulombModel {
-    /// s(q̇) = tanh(q̇ / v_s): smooth, so RK4 keeps its order. `velocity_scale` v_s in rad/s.
-    Tanh {
-        /// v_s, rad/s (> 0).
-        velocity_scale: f64,
-    },
-    /// s(q̇) = sign(q̇) (0 at q̇ = 0): the textbook discontinuous model. RK4 is only first order
-    /// across velocity reversals and the arm chatters around q̇ = 0 instead of sticking.
-    Sign,
-}
-
-impl Default for CoulombModel {
-    fn default() -> Self {
-        CoulombModel::Tanh {
-            velocity_scale: 1e-3,
-        }
-    }
-}
-
 /// The simulated arm.
 ///
-/// q̈ = B⁻¹ (τ − C q̇ − F q̇ − τ_c(q̇)) with B, C, F from Eq. 4, 5, 7 of the plant's parameters
-/// and τ_c the optional Coulomb friction.
+/// q̈ = B⁻¹ (τ_a − C q̇ − F q̇ − τ_c(q̇)) with B, C, F from Eq. 4, 5, 7 of the plant's
+/// parameters, τ_c the optional Coulomb + Stribeck friction ([`Friction`]) and τ_a the
+/// commanded torque, or its lagged value with an [`ActuatorLag`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Plant {
     arm: Arm<f64>,
-    coulomb_nm: Vec2<f64>,
-    coulomb_model: CoulombModel,
+    friction: Friction,
+    actuator: ActuatorLag,
 }
 
 impl Plant {
-    /// A plant with these parameters and no Coulomb friction.
+    /// A plant with these parameters, no Coulomb friction and no actuator lag.
     ///
     /// # Errors
-    /// [`SimError::Arm`] for invalid parameters.
+    /// [`crate::SimError::Arm`] for invalid parameters.
     pub fn new(params: ArmParams<f64>) -> Result<Self> {
         Ok(Plant {
             arm: Arm::new(params)?,
-            coulomb_nm: [0.0, 0.0],
-            coulomb_model: CoulombModel::default(),
+            friction: Friction::default(),
+            actuator: ActuatorLag::none(),
         })
     }
 
-    /// Adds Coulomb friction f_c (N m per joint).
+    /// Adds Coulomb friction f_c (N m per joint), no Stribeck term.
     ///
     /// # Errors
-    /// [`SimError::InvalidSetting`] for a negative or non-finite level, or a non-positive
-    /// velocity scale.
-    pub fn with_coulomb(mut self, level_nm: Vec2<f64>, model: CoulombModel) -> Result<Self> {
-        for v in level_nm {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(SimError::InvalidSetting {
-                    key: "plant.coulomb_nm",
-                    value: fuzzymap_real::Num(v).to_string(),
-                    expected: "a finite number ≥ 0 (N m)",
-                });
-            }
-        }
-        if let CoulombModel::Tanh { velocity_scale } = model {
-            if !(velocity_scale.is_finite() && velocity_scale > 0.0) {
-                return Err(SimError::InvalidSetting {
-                    key: "plant.coulomb_velocity_scale_rad_s",
-                    value: fuzzymap_real::Num(velocity_scale).to_string(),
-                    expected: "a finite number > 0 (rad/s)",
-                });
-            }
-        }
-        self.coulomb_nm = level_nm;
-        self.coulomb_model = model;
+    /// [`crate::SimError::InvalidSetting`] for a negative or non-finite level, or a
+    /// non-positive velocity scale.
+    pub fn with_coulomb(self, level_nm: Vec2<f64>, model: CoulombModel) -> Result<Self> {
+        self.with_friction(Friction::coulomb(level_nm, model))
+    }
+
+    /// Sets the Coulomb + Stribeck friction.
+    ///
+    /// # Errors
+    /// [`crate::SimError::InvalidSetting`] from [`Friction::validate`].
+    pub fn with_friction(mut self, friction: Friction) -> Result<Self> {
+        friction.validate()?;
+        self.friction = friction;
+        Ok(self)
+    }
+
+    /// Sets a first-order actuator lag of time constant T (s); `None`: none.
+    ///
+    /// # Errors
+    /// [`crate::SimError::InvalidSetting`] for a non-positive or non-finite T.
+    pub fn with_actuator_lag(mut self, time_constant_s: Option<f64>) -> Result<Self> {
+        self.actuator = ActuatorLag::new(time_constant_s)?;
         Ok(self)
     }
 
@@ -134,27 +115,26 @@ impl Plant {
         &self.arm
     }
 
-    /// Coulomb friction torque τ_c(q̇), N m.
+    /// The Coulomb + Stribeck friction model.
+    pub fn friction(&self) -> &Friction {
+        &self.friction
+    }
+
+    /// A fresh actuator (zero torque) for one run.
+    pub fn actuator(&self) -> ActuatorLag {
+        self.actuator
+    }
+
+    /// Coulomb + Stribeck friction torque τ_c(q̇), N m.
+    #[inline]
     pub fn coulomb(&self, qd: Vec2<f64>) -> Vec2<f64> {
-        let s = |v: f64| match self.coulomb_model {
-            CoulombModel::Tanh { velocity_scale } => (v / velocity_scale).tanh(),
-            CoulombModel::Sign => {
-                if v > 0.0 {
-                    1.0
-                } else if v < 0.0 {
-                    -1.0
-                } else {
-                    0.0
-                }
-            }
-        };
-        [self.coulomb_nm[0] * s(qd[0]), self.coulomb_nm[1] * s(qd[1])]
+        self.friction.torque(qd)
     }
 
     /// Joint acceleration q̈, rad/s², under the joint torque τ, N m.
     ///
     /// # Errors
-    /// [`SimError::Arm`] when the state or torque is not finite.
+    /// [`crate::SimError::Arm`] when the state or torque is not finite.
     #[inline]
     pub fn acceleration(&self, q: Vec2<f64>, qd: Vec2<f64>, tau: Vec2<f64>) -> Result<Vec2<f64>> {
         let tc = self.coulomb(qd);
@@ -166,7 +146,7 @@ impl Plant {
     /// One classic RK4 step of length `dt` (s) with the torque τ (N m) held constant.
     ///
     /// # Errors
-    /// [`SimError::Arm`] when a stage is not finite.
+    /// [`crate::SimError::Arm`] when a stage is not finite.
     pub fn rk4_step(
         &self,
         s: &JointState<f64>,

@@ -250,6 +250,7 @@ impl Simulator {
         let mut state = initial_state;
         let dt = ts / cfg.substeps as f64;
         let mut t = 0.0;
+        let mut actuator = self.plant.actuator();
         for k in 0..=n {
             t = k as f64 / cfg.control_rate_hz;
             let sample = self.sample(k, t, &state, controller, trajectory, &mut sensor)?;
@@ -264,7 +265,8 @@ impl Simulator {
             observer.on_sample(&sample)?;
             if k < n {
                 for _ in 0..cfg.substeps {
-                    state = self.plant.rk4_step(&state, sample.tau, dt).map_err(|_| {
+                    let tau = actuator.advance(sample.tau, dt);
+                    state = self.plant.rk4_step(&state, tau, dt).map_err(|_| {
                         SimError::NonFiniteState {
                             t,
                             what: "RK4 stage",

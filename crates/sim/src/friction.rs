@@ -1,0 +1,250 @@
+//! Joint friction as harmonic drives show it: Coulomb + Stribeck (the viscous term μ q̇ is the
+//! arm's Eq. 7 F q̇), and a first-order actuator lag.
+//!
+//! The static friction map is the "Stribeck curve" of Armstrong-Hélouvry, Dupont & Canudas de
+//! Wit (1994), *A survey of models, analysis tools and compensation methods for the control of
+//! machines with friction*, Automatica 30(7), 1083–1138, Eq. (2) with the Gaussian exponent
+//! δ_s = 2; Olsson, Åström, Canudas de Wit, Gäfvert & Lischinsky (1998), *Friction models and
+//! friction compensation*, Eur. J. Control 4(3), 176–195, Eq. (5) and Fig. 3(d):
+//!
+//! τ_f(q̇) = μ q̇ + (F_c + (F_s − F_c) e^{−(q̇/v_s)²}) · sgn_ε(q̇)
+//!
+//! with F_c the Coulomb level, F_s ≥ F_c the static (breakaway) level, v_s the Stribeck
+//! velocity and sgn_ε either tanh(q̇/ε) (smooth, what RK4 needs) or sign(q̇).
+//!
+//! F_s < F_c is refused: friction that rises from F_s at rest to F_c in motion is not the
+//! Stribeck effect (the survey's §2.1: static friction is at least the Coulomb level) and would
+//! give a plant that accelerates more easily from rest than the data sheets of any drive show.
+
+use fuzzymap_arm::Vec2;
+
+use crate::error::{Result, SimError};
+
+/// How the sign of q̇ is shaped in the Coulomb and Stribeck terms.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CoulombModel {
+    /// s(q̇) = tanh(q̇ / v_s): smooth, so RK4 keeps its order. `velocity_scale` ε in rad/s.
+    Tanh {
+        /// ε, rad/s (> 0).
+        velocity_scale: f64,
+    },
+    /// s(q̇) = sign(q̇) (0 at q̇ = 0): the textbook discontinuous model. RK4 is only first order
+    /// across velocity reversals and the arm chatters around q̇ = 0 instead of sticking.
+    Sign,
+}
+
+impl Default for CoulombModel {
+    fn default() -> Self {
+        CoulombModel::Tanh {
+            velocity_scale: 1e-3,
+        }
+    }
+}
+
+impl CoulombModel {
+    /// sgn_ε(q̇): tanh(q̇/ε) or sign(q̇) (0 at 0), dimensionless in [−1, 1].
+    #[inline]
+    pub fn sign(&self, qd: f64) -> f64 {
+        match *self {
+            CoulombModel::Tanh { velocity_scale } => (qd / velocity_scale).tanh(),
+            CoulombModel::Sign => {
+                if qd > 0.0 {
+                    1.0
+                } else if qd < 0.0 {
+                    -1.0
+                } else {
+                    0.0
+                }
+            }
+        }
+    }
+}
+
+/// Coulomb and Stribeck friction of both joints (the viscous μ q̇ stays in the arm's Eq. 7).
+///
+/// | Name | Default | Unit | Meaning |
+/// |---|---|---|---|
+/// | `coulomb_nm` | [0, 0] | N m | F_c, Coulomb (kinetic) level per joint |
+/// | `static_nm` | = `coulomb_nm` | N m | F_s ≥ F_c, breakaway level per joint |
+/// | `stribeck_velocity_rad_s` | [0.01, 0.01] | rad/s | v_s, where F_s decays towards F_c |
+/// | `sign` | tanh, ε = 1e-3 rad/s | – | [`CoulombModel`] |
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Friction {
+    /// F_c per joint, N m.
+    pub coulomb_nm: Vec2<f64>,
+    /// F_s per joint, N m.
+    pub static_nm: Vec2<f64>,
+    /// v_s per joint, rad/s.
+    pub stribeck_velocity_rad_s: Vec2<f64>,
+    /// The sign function.
+    pub sign: CoulombModel,
+}
+
+impl Default for Friction {
+    fn default() -> Self {
+        Friction {
+            coulomb_nm: [0.0, 0.0],
+            static_nm: [0.0, 0.0],
+            stribeck_velocity_rad_s: [0.01, 0.01],
+            sign: CoulombModel::default(),
+        }
+    }
+}
+
+fn invalid(key: &'static str, v: f64, expected: &'static str) -> SimError {
+    SimError::InvalidSetting {
+        key,
+        value: fuzzymap_real::Num(v).to_string(),
+        expected,
+    }
+}
+
+impl Friction {
+    /// Pure Coulomb friction F_c · sgn_ε(q̇) (F_s = F_c: no Stribeck term).
+    pub fn coulomb(level_nm: Vec2<f64>, sign: CoulombModel) -> Self {
+        Friction {
+            coulomb_nm: level_nm,
+            static_nm: level_nm,
+            sign,
+            ..Friction::default()
+        }
+    }
+
+    /// Checks every level and velocity.
+    ///
+    /// # Errors
+    /// [`SimError::InvalidSetting`] naming the key of the experiment file: a negative or
+    /// non-finite F_c, an F_s below F_c or non-finite, a non-positive v_s or ε.
+    pub fn validate(&self) -> Result<()> {
+        for j in 0..2 {
+            let (fc, fs, vs) = (
+                self.coulomb_nm[j],
+                self.static_nm[j],
+                self.stribeck_velocity_rad_s[j],
+            );
+            if !(fc.is_finite() && fc >= 0.0) {
+                return Err(invalid(
+                    "plant.coulomb_nm",
+                    fc,
+                    "a finite number ≥ 0 (N m)",
+                ));
+            }
+            if !(fs.is_finite() && fs >= fc) {
+                return Err(invalid(
+                    "plant.static_friction_nm",
+                    fs,
+                    "a finite number ≥ the joint's plant.coulomb_nm (N m): static friction \
+                     F_s is at least the Coulomb level F_c (Armstrong-Hélouvry et al. 1994)",
+                ));
+            }
+            if !(vs.is_finite() && vs > 0.0) {
+                return Err(invalid(
+                    "plant.stribeck_velocity_rad_s",
+                    vs,
+                    "a finite number > 0 (rad/s)",
+                ));
+            }
+        }
+        if let CoulombModel::Tanh { velocity_scale } = self.sign {
+            if !(velocity_scale.is_finite() && velocity_scale > 0.0) {
+                return Err(invalid(
+                    "plant.coulomb_velocity_scale_rad_s",
+                    velocity_scale,
+                    "a finite number > 0 (rad/s)",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// (F_c + (F_s − F_c) e^{−(q̇/v_s)²}) · sgn_ε(q̇) of one joint, N m. With F_s = F_c exactly
+    /// F_c · sgn_ε(q̇).
+    #[inline]
+    pub fn joint(&self, j: usize, qd: f64) -> f64 {
+        let (fc, fs) = (self.coulomb_nm[j], self.static_nm[j]);
+        let level = if fs > fc {
+            let x = qd / self.stribeck_velocity_rad_s[j];
+            fc + (fs - fc) * (-x * x).exp()
+        } else {
+            fc
+        };
+        level * self.sign.sign(qd)
+    }
+
+    /// The Coulomb + Stribeck torque of both joints, N m.
+    #[inline]
+    pub fn torque(&self, qd: Vec2<f64>) -> Vec2<f64> {
+        [self.joint(0, qd[0]), self.joint(1, qd[1])]
+    }
+
+    /// No Coulomb or Stribeck friction at all.
+    pub fn is_zero(&self) -> bool {
+        self.coulomb_nm.iter().chain(&self.static_nm).all(|&v| v == 0.0)
+    }
+}
+
+/// A first-order actuator lag T τ̇_a = τ − τ_a per joint (current loop and drive compliance
+/// lumped), integrated exactly over each substep under the held command τ.
+///
+/// | Name | Default | Unit | Meaning |
+/// |---|---|---|---|
+/// | `time_constant_s` | none | s | T; none: τ_a = τ |
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ActuatorLag {
+    time_constant_s: Option<f64>,
+    tau_nm: Vec2<f64>,
+}
+
+impl ActuatorLag {
+    /// No lag: τ_a = τ.
+    pub fn none() -> Self {
+        ActuatorLag {
+            time_constant_s: None,
+            tau_nm: [0.0, 0.0],
+        }
+    }
+
+    /// A lag of time constant T (s), starting from zero torque; `None`: no lag.
+    ///
+    /// # Errors
+    /// [`SimError::InvalidSetting`] for a non-positive or non-finite T.
+    pub fn new(time_constant_s: Option<f64>) -> Result<Self> {
+        if let Some(t) = time_constant_s {
+            if !(t.is_finite() && t > 0.0) {
+                return Err(invalid(
+                    "plant.actuator_lag_s",
+                    t,
+                    "a finite time constant > 0 s (leave the key out for no lag)",
+                ));
+            }
+        }
+        Ok(ActuatorLag {
+            time_constant_s,
+            tau_nm: [0.0, 0.0],
+        })
+    }
+
+    /// The time constant T, s (`None`: no lag).
+    pub fn time_constant_s(&self) -> Option<f64> {
+        self.time_constant_s
+    }
+
+    /// Advances the lag by `dt` (s) under the command τ (N m) and returns the mean applied
+    /// torque over the step, τ + (τ_a − τ)(T/dt)(1 − e^{−dt/T}) (exact for the held τ). Without
+    /// a lag: τ itself, bit for bit.
+    #[inline]
+    pub fn advance(&mut self, tau: Vec2<f64>, dt: f64) -> Vec2<f64> {
+        let Some(t) = self.time_constant_s else {
+            return tau;
+        };
+        let decay = (-dt / t).exp();
+        let mean = t / dt * (1.0 - decay);
+        let mut applied = [0.0; 2];
+        for j in 0..2 {
+            let d = self.tau_nm[j] - tau[j];
+            applied[j] = tau[j] + d * mean;
+            self.tau_nm[j] = tau[j] + d * decay;
+        }
+        applied
+    }
+}
