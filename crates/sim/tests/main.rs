@@ -1,6 +1,7 @@
 //! Integration tests of fuzzymap-sim (one binary).
 
 mod closed_loop;
+mod friction;
 mod mujoco;
 mod non_idealities;
 mod trajectories;
