@@ -38,6 +38,8 @@ enum Command {
     Reproduce(commands::reproduce::Args),
     /// Measure the computational load of every controller step.
     Bench(commands::bench::Args),
+    /// Fit the plant's friction so the simulated section-6 metrics match the paper's.
+    Calibrate(commands::calibrate::Args),
     /// Export fuzzy maps as code for an embedded target (Rust static data or C99).
     Export(commands::export::Args),
 }
@@ -53,6 +55,7 @@ fn main() -> ExitCode {
         Command::Reproduce(a) => commands::reproduce::run(a),
         Command::Bench(a) => commands::bench::run(a),
         Command::Export(a) => commands::export::run(a),
+        Command::Calibrate(a) => commands::calibrate::run(a),
     };
     // What is still buffered must reach stdout too: a failed final flush is a failed write.
     let result = result.and_then(|code| Ok(stdio::flush_out().map(|()| code)?));

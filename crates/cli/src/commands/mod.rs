@@ -2,6 +2,7 @@
 
 pub(crate) mod anfis;
 pub(crate) mod bench;
+pub(crate) mod calibrate;
 pub(crate) mod eval;
 pub(crate) mod export;
 pub(crate) mod reproduce;

@@ -1,0 +1,3 @@
+//! Integration tests of fuzzymap-calibrate (one binary).
+
+mod calibration;
