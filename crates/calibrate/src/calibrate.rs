@@ -58,10 +58,24 @@ pub fn calibrate(
     config.validate()?;
     let eval = Evaluator::new(exp, progress)?;
     let ideal = eval.compare(&IDEAL, &ALL)?;
-    let first = fit(&eval, &FITTED, config.start(), config, observer, "fit PD, PD+MBT")?;
+    let first = fit(
+        &eval,
+        &FITTED,
+        config.start(),
+        config,
+        observer,
+        "fit PD, PD+MBT",
+    )?;
     let calibrated = eval.compare(&first.parameters, &ALL)?;
     let sens = sensitivity(&eval, &first.parameters, &ALL, 2 * FITTED.len())?;
-    let all = fit(&eval, &ALL, first.parameters, config, observer, "fit all six")?;
+    let all = fit(
+        &eval,
+        &ALL,
+        first.parameters,
+        config,
+        observer,
+        "fit all six",
+    )?;
     let calibrated_all = eval.compare(&all.parameters, &ALL)?;
     Ok(Calibration {
         experiment: exp.source.clone(),
@@ -75,4 +89,24 @@ pub fn calibrate(
         fit_all: all,
         calibrated_all,
     })
+}
+
+/// The experiment file `calibrate` writes: a header naming the command, then `text` (the
+/// calibrated experiment, `source` its name) with `[plant]`'s friction keys set to `p`.
+///
+/// # Errors
+/// [`crate::CalibrateError::Toml`] when `text` is not a TOML table.
+pub fn calibrated_experiment(
+    text: &str,
+    source: &str,
+    config: &CalibrationConfig,
+    p: &PlantParameters,
+) -> Result<String> {
+    let header = format!(
+        "# Written by `fuzzymap calibrate --seed {} --max-iters {}` from {}: the [plant] friction\n\
+         # keys (coulomb_nm, static_friction_nm, stribeck_velocity_rad_s, friction_scale) fitted to\n\
+         # the paper's PD and PD+MBT metrics; see calibration.json.\n",
+        config.seed, config.max_iters, source
+    );
+    Ok(header + &p.rewrite_experiment(text)?)
 }

@@ -9,11 +9,12 @@ mod params;
 mod report;
 mod sensitivity;
 
-pub use calibrate::{calibrate, Calibration, IDEAL};
+pub use calibrate::{calibrate, calibrated_experiment, Calibration, IDEAL};
 pub use error::{CalibrateError, Result};
 pub use fit::{fit, CalibrationConfig, CalibrationObserver, Fit};
 pub use objective::{
-    cost, residuals, Comparison, Evaluator, ALL, FAILED_RESIDUAL, FITTED, VALIDATION,
+    cost, residuals, Comparison, Evaluator, ALL, FAILED_RESIDUAL, FITTED, RMS_TOLERANCE,
+    VALIDATION, VARIANCE_TOLERANCE,
 };
 pub use params::{
     to_bounded, to_unbounded, ParameterInfo, PlantParameters, PARAMETERS, PARAMETER_COUNT,

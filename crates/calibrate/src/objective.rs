@@ -16,7 +16,11 @@ pub const FITTED: [ControllerId; 2] = [ControllerId::Pd, ControllerId::Mbt];
 pub const VALIDATION: ControllerId = ControllerId::FmtLowcost;
 
 /// All three controllers the paper measured, in residual order.
-pub const ALL: [ControllerId; 3] = [ControllerId::Pd, ControllerId::Mbt, ControllerId::FmtLowcost];
+pub const ALL: [ControllerId; 3] = [
+    ControllerId::Pd,
+    ControllerId::Mbt,
+    ControllerId::FmtLowcost,
+];
 
 /// The relative residual given to each metric of a run that failed (diverged): larger than any
 /// plausible fit, finite so the simplex can move away from it.
@@ -121,7 +125,24 @@ pub fn residuals(c: &[Comparison]) -> Vec<f64> {
     c.iter().flat_map(Comparison::residuals).collect()
 }
 
-/// The cost: the sum of squared relative residuals.
+/// The goal's tolerance on the RMS (issue 12): within 10 % of the paper's.
+pub const RMS_TOLERANCE: f64 = 0.10;
+
+/// The goal's tolerance on the variance: within 25 % of the paper's.
+pub const VARIANCE_TOLERANCE: f64 = 0.25;
+
+/// The cost: Σ (r / tolerance)² over the relative residuals, each divided by the goal's
+/// tolerance of its kind ([`RMS_TOLERANCE`], [`VARIANCE_TOLERANCE`]), so that a term below 1
+/// is a number within the goal. (Unweighted, the fit spends the variances' slack on
+/// matching them to a few per cent while the PD RMS stays 14 % high.)
 pub fn cost(c: &[Comparison]) -> f64 {
-    residuals(c).iter().map(|r| r * r).sum()
+    c.iter()
+        .map(|c| {
+            let (a, b) = (
+                c.rms_residual / RMS_TOLERANCE,
+                c.variance_residual / VARIANCE_TOLERANCE,
+            );
+            a * a + b * b
+        })
+        .sum()
 }

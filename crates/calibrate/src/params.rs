@@ -148,11 +148,11 @@ impl PlantParameters {
     /// # Errors
     /// [`CalibrateError::Toml`] when `text` is not a TOML table.
     pub fn rewrite_experiment(&self, text: &str) -> Result<String> {
-        let mut doc: toml::Table = text.parse().map_err(|e: toml::de::Error| {
-            CalibrateError::Toml {
-                message: e.to_string(),
-            }
-        })?;
+        let mut doc: toml::Table =
+            text.parse()
+                .map_err(|e: toml::de::Error| CalibrateError::Toml {
+                    message: e.to_string(),
+                })?;
         let plant = doc
             .entry("plant")
             .or_insert_with(|| toml::Value::Table(toml::Table::new()));

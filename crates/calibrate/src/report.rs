@@ -50,7 +50,8 @@ pub fn markdown(c: &Calibration) -> String {
     let _ = writeln!(
         s,
         "Fitted: PD and PD+MBT (four numbers); PD+FMT low cost is predicted. Residuals are \
-         (simulated − paper) / paper.\n"
+         (simulated − paper) / paper; the cost is Σ (r / tolerance)² with the goal's \
+         tolerances, 10 % on an RMS and 25 % on a variance.\n"
     );
     let _ = writeln!(
         s,
@@ -62,7 +63,10 @@ pub fn markdown(c: &Calibration) -> String {
         s,
         "\n| parameter | unit | bounds | calibrated | fit on all 6 |\n|---|---|---|---|---|"
     );
-    let (a, b) = (c.fit.parameters.to_vector(), c.fit_all.parameters.to_vector());
+    let (a, b) = (
+        c.fit.parameters.to_vector(),
+        c.fit_all.parameters.to_vector(),
+    );
     for (i, p) in c.parameters.iter().enumerate() {
         let _ = writeln!(
             s,
@@ -72,7 +76,7 @@ pub fn markdown(c: &Calibration) -> String {
     }
     let _ = writeln!(
         s,
-        "\nStribeck velocity fixed at {} rad/s. Cost Σr²: {:.4e} (4 numbers, {} evaluations, {}); \
+        "\nStribeck velocity fixed at {} rad/s. Cost Σ(r/tol)²: {:.4e} (4 numbers, {} evaluations, {}); \
          {:.4e} (6 numbers, {} evaluations, {}).\n",
         c.stribeck_velocity_rad_s,
         c.fit.cost,
@@ -98,6 +102,15 @@ pub fn markdown(c: &Calibration) -> String {
             .map(|v| format!("{v:.3e}"))
             .collect::<Vec<_>>(),
         sv.all_condition_number
+    );
+    let _ = writeln!(
+        s,
+        "Least determined combination of the range-scaled parameters {:?}: {:?}.",
+        sv.parameters,
+        sv.fitted_weakest_direction
+            .iter()
+            .map(|v| format!("{v:+.3}"))
+            .collect::<Vec<_>>()
     );
     s
 }

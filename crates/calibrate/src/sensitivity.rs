@@ -27,10 +27,34 @@ pub struct Sensitivity {
     pub fitted_singular_values: Vec<f64>,
     /// σ_max / σ_min of those rows (∞ when σ_min = 0).
     pub fitted_condition_number: f64,
+    /// The right singular vector of the smallest singular value of those rows: the
+    /// combination of (range-scaled) parameters the fitted numbers determine least.
+    pub fitted_weakest_direction: Vec<f64>,
     /// Singular values of all rows.
     pub all_singular_values: Vec<f64>,
     /// σ_max / σ_min of all rows.
     pub all_condition_number: f64,
+}
+
+fn weakest_direction(rows: &[Vec<f64>]) -> Vec<f64> {
+    let m = DMatrix::from_fn(rows.len(), PARAMETER_COUNT, |i, j| rows[i][j]);
+    let svd = m.svd(false, true);
+    let Some(v_t) = svd.v_t else {
+        return Vec::new();
+    };
+    let s = &svd.singular_values;
+    let k = (0..s.len())
+        .min_by(|&a, &b| s[a].total_cmp(&s[b]))
+        .unwrap_or(0);
+    // A sign convention, so the same fit prints the same vector: largest entry positive.
+    let row: Vec<f64> = v_t.row(k).iter().copied().collect();
+    let big = row
+        .iter()
+        .copied()
+        .fold(0.0, |a: f64, b| if b.abs() > a.abs() { b } else { a });
+    row.iter()
+        .map(|v| if big < 0.0 { -v } else { *v })
+        .collect()
 }
 
 fn singular_values(rows: &[Vec<f64>]) -> (Vec<f64>, f64) {
@@ -92,16 +116,23 @@ pub fn sensitivity(
         .collect();
     let (fitted_singular_values, fitted_condition_number) =
         singular_values(&jacobian[..fitted_rows.min(rows)]);
+    let fitted_weakest_direction = weakest_direction(&jacobian[..fitted_rows.min(rows)]);
     let (all_singular_values, all_condition_number) = singular_values(&jacobian);
     Ok(Sensitivity {
         residuals: ids
             .iter()
-            .flat_map(|id| [format!("{}.rms", id.key()), format!("{}.variance", id.key())])
+            .flat_map(|id| {
+                [
+                    format!("{}.rms", id.key()),
+                    format!("{}.variance", id.key()),
+                ]
+            })
             .collect(),
         parameters: PARAMETERS.iter().map(|p| p.name).collect(),
         jacobian,
         fitted_singular_values,
         fitted_condition_number,
+        fitted_weakest_direction,
         all_singular_values,
         all_condition_number,
     })

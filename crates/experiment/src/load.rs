@@ -10,8 +10,9 @@ use fuzzymap_control::{Gains, JointState};
 use fuzzymap_fis::NoFirePolicy;
 use fuzzymap_mapping::MappingConfig;
 use fuzzymap_sim::{
-    check_trajectory, Circle, CoulombModel, Eq19, Friction, InitialState, Line, Noise, Plant, PlantScales,
-    SensorConfig, SimConfig, SimError, Simulator, Trajectory, VelocitySource, Waypoints,
+    check_trajectory, Circle, CoulombModel, Eq19, Friction, InitialState, Line, Noise, Plant,
+    PlantScales, SensorConfig, SimConfig, SimError, Simulator, Trajectory, VelocitySource,
+    Waypoints,
 };
 
 use crate::budget;

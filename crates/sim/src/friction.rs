@@ -123,11 +123,7 @@ impl Friction {
                 self.stribeck_velocity_rad_s[j],
             );
             if !(fc.is_finite() && fc >= 0.0) {
-                return Err(invalid(
-                    "plant.coulomb_nm",
-                    fc,
-                    "a finite number ≥ 0 (N m)",
-                ));
+                return Err(invalid("plant.coulomb_nm", fc, "a finite number ≥ 0 (N m)"));
             }
             if !(fs.is_finite() && fs >= fc) {
                 return Err(invalid(
@@ -179,7 +175,10 @@ impl Friction {
 
     /// No Coulomb or Stribeck friction at all.
     pub fn is_zero(&self) -> bool {
-        self.coulomb_nm.iter().chain(&self.static_nm).all(|&v| v == 0.0)
+        self.coulomb_nm
+            .iter()
+            .chain(&self.static_nm)
+            .all(|&v| v == 0.0)
     }
 }
 

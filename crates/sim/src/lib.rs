@@ -13,9 +13,9 @@ mod trajectory;
 mod waypoints;
 
 pub use error::{Result, SimError};
+pub use friction::{ActuatorLag, CoulombModel, Friction};
 pub use metrics::{Metrics, MetricsCollector, WindowMetrics};
 pub use observer::{CsvLog, Observer, Recording, Sample, LOG_COLUMNS};
-pub use friction::{ActuatorLag, CoulombModel, Friction};
 pub use plant::{Plant, PlantScales};
 pub use rng::NormalRng;
 pub use sensor::{Noise, SensorConfig, VelocitySource};

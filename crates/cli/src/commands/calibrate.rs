@@ -40,7 +40,7 @@ struct Bar(ProgressBar);
 impl CalibrationObserver for Bar {
     fn on_evaluation(&self, stage: &str, evaluations: usize, best_cost: f64) {
         self.0.set_message(format!(
-            "{stage}: {evaluations} evaluations, best Σr² {best_cost:.4e}"
+            "{stage}: {evaluations} evaluations, best Σ(r/tol)² {best_cost:.4e}"
         ));
         self.0.tick();
     }
@@ -86,13 +86,7 @@ pub(crate) fn run(args: Args) -> Result<ExitCode> {
     let cal = calibrate::calibrate(&exp, &config, &progress, &progress)?;
     progress.0.finish_and_clear();
 
-    let header = format!(
-        "# Written by `fuzzymap calibrate --seed {} --max-iters {}` from {}: the [plant] friction\n\
-         # keys (coulomb_nm, static_friction_nm, stribeck_velocity_rad_s, friction_scale) fitted to\n\
-         # the paper's PD and PD+MBT metrics; see calibration.json.\n",
-        config.seed, config.max_iters, source
-    );
-    let toml_text = header + &cal.fit.parameters.rewrite_experiment(&text)?;
+    let toml_text = calibrate::calibrated_experiment(&text, &source, &config, &cal.fit.parameters)?;
     // What we write must load: the same validation `reproduce --experiment` does.
     experiment::parse(&toml_text, "experiment.toml (written)", base)
         .context("the calibrated experiment does not load")?;
@@ -116,7 +110,7 @@ pub(crate) fn run(args: Args) -> Result<ExitCode> {
     }
     let p = &cal.fit.parameters;
     outln!(
-        "calibrated: F_c = {:.4} / {:.4} N m, F_s/F_c = {:.4}, viscous scale {:.4} (Σr² {:.4e} on \
+        "calibrated: F_c = {:.4} / {:.4} N m, F_s/F_c = {:.4}, viscous scale {:.4} (Σ(r/tol)² {:.4e} on \
          PD, PD+MBT; condition number {:.3e})",
         p.coulomb_nm[0],
         p.coulomb_nm[1],
