@@ -11,6 +11,11 @@ use fuzzymap_experiment::{self as experiment, PAPER_TOML};
 /// The committed calibration (written by `fuzzymap calibrate --out DIR`, DIR/experiment.toml).
 const CALIBRATED: &str = include_str!("../../../experiments/paper-calibrated.toml");
 
+/// Exact equality of floats, bit for bit.
+fn bits(v: [f64; 2]) -> [u64; 2] {
+    v.map(f64::to_bits)
+}
+
 #[test]
 fn the_transform_stays_inside_the_bounds_and_inverts() {
     for k in 0..200 {
@@ -39,8 +44,8 @@ fn the_rewritten_experiment_loads_with_the_parameters() {
         calibrated_experiment(PAPER_TOML, "paper", &CalibrationConfig::default(), &p).unwrap();
     let exp = experiment::parse(&text, "rewritten", None).unwrap();
     let f = exp.sim.plant().friction();
-    assert_eq!(f.coulomb_nm, [1.25, 0.5]);
-    assert_eq!(f.static_nm, [1.875, 0.75]);
+    assert_eq!(bits(f.coulomb_nm), bits([1.25, 0.5]));
+    assert_eq!(bits(f.static_nm), bits([1.875, 0.75]));
     assert_relative_eq!(exp.sim.plant().arm().params().mu1, 11.5 * 1.2);
     // Everything else is the paper's.
     let paper = experiment::load(None).unwrap();
@@ -66,8 +71,9 @@ fn the_evaluator_simulates_what_the_simulate_path_does() {
             .run(&mut *ctl, &*exp.trajectory, &mut ())
             .unwrap()
             .metrics;
-        assert_eq!(got.rms_error_m, m.whole.rms_error_m, "{}", id.key());
-        assert_eq!(got.variance_m2, m.whole.variance_m2, "{}", id.key());
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        assert!(same(got.rms_error_m, m.whole.rms_error_m), "{}", id.key());
+        assert!(same(got.variance_m2, m.whole.variance_m2), "{}", id.key());
         let paper = id.info().paper.unwrap();
         assert_relative_eq!(
             got.rms_residual,
@@ -159,7 +165,10 @@ fn the_committed_file_is_what_calibrate_writes_for_its_parameters() {
     assert_eq!(again.sim.config(), committed.sim.config());
     let (a, b) = (again.sim.plant(), committed.sim.plant());
     for j in 0..2 {
-        assert_eq!(a.friction().coulomb_nm[j], b.friction().coulomb_nm[j]);
+        assert_eq!(
+            a.friction().coulomb_nm[j].to_bits(),
+            b.friction().coulomb_nm[j].to_bits()
+        );
         assert_relative_eq!(
             a.friction().static_nm[j],
             b.friction().static_nm[j],

@@ -64,7 +64,7 @@ fn plant_text(arm: &ArmParams<f64>, sim: &Simulator) -> String {
         s.push_str(&format!("; Coulomb friction {} / {} N m", c[0], c[1]));
     }
     let f = sim.plant().friction();
-    if f.static_nm != f.coulomb_nm {
+    if f.has_stribeck() {
         s.push_str(&format!(
             "; Stribeck: static friction {} / {} N m, v_s {} / {} rad/s",
             f.static_nm[0],

@@ -173,6 +173,11 @@ impl Friction {
         [self.joint(0, qd[0]), self.joint(1, qd[1])]
     }
 
+    /// Whether a joint has a Stribeck term (F_s > F_c).
+    pub fn has_stribeck(&self) -> bool {
+        (0..2).any(|j| self.static_nm[j] > self.coulomb_nm[j])
+    }
+
     /// No Coulomb or Stribeck friction at all.
     pub fn is_zero(&self) -> bool {
         self.coulomb_nm

@@ -9,6 +9,11 @@ use proptest::prelude::*;
 
 const EPS: f64 = 1e-3;
 
+/// Exact equality of floats, bit for bit.
+fn bits(v: [f64; 2]) -> [u64; 2] {
+    v.map(f64::to_bits)
+}
+
 fn stribeck(sign: CoulombModel) -> Friction {
     Friction {
         coulomb_nm: [1.0, 0.5],
@@ -27,14 +32,14 @@ fn tanh() -> CoulombModel {
 #[test]
 fn at_rest_the_smooth_model_gives_zero_and_the_limits_0_plus_minus_are_plus_minus_f_s() {
     let f = stribeck(CoulombModel::Sign);
-    assert_eq!(f.torque([0.0, 0.0]), [0.0, 0.0]);
+    assert_eq!(bits(f.torque([0.0, 0.0])), bits([0.0, 0.0]));
     // q̇ → 0±: the Stribeck level tends to F_s (sign form: a jump of 2 F_s).
     assert_relative_eq!(f.joint(0, 1e-9), 1.5, max_relative = 1e-12);
     assert_relative_eq!(f.joint(0, -1e-9), -1.5, max_relative = 1e-12);
     assert_relative_eq!(f.joint(1, 1e-9), 0.8, max_relative = 1e-12);
     // Smooth form: continuous through 0, slope F_s / ε there.
     let s = stribeck(tanh());
-    assert_eq!(s.joint(0, 0.0), 0.0);
+    assert_eq!(s.joint(0, 0.0).to_bits(), 0.0f64.to_bits());
     let h = 1e-9;
     assert_relative_eq!(s.joint(0, h) / h, 1.5 / EPS, max_relative = 1e-6);
 }
@@ -61,7 +66,7 @@ fn equal_static_and_coulomb_levels_are_exactly_the_coulomb_model() {
     let f = Friction::coulomb([1.25, 0.75], tanh());
     for v in [-3.0, -1e-3, 0.0, 2e-4, 0.5] {
         let expected = [1.25 * (v / EPS).tanh(), 0.75 * (v / EPS).tanh()];
-        assert_eq!(f.torque([v, v]), expected);
+        assert_eq!(bits(f.torque([v, v])), bits(expected));
     }
 }
 
@@ -142,7 +147,7 @@ fn the_lag_follows_the_exact_step_response_and_no_lag_is_the_identity() {
     assert_relative_eq!(sum, integral, max_relative = 1e-12);
     assert!(applied[0] < 10.0 && applied[1] > -4.0);
     let mut none = ActuatorLag::none();
-    assert_eq!(none.advance([3.5, -1.25], dt), [3.5, -1.25]);
+    assert_eq!(bits(none.advance([3.5, -1.25], dt)), bits([3.5, -1.25]));
 }
 
 proptest! {
@@ -162,7 +167,7 @@ proptest! {
             sign,
         };
         let (p, m) = (f.joint(0, v), f.joint(0, -v));
-        prop_assert_eq!(p, -m);
+        prop_assert!((p + m).abs() <= 0.0, "{} vs {}", p, m);
         prop_assert!(p.abs() <= fc + extra + 1e-12);
         prop_assert!(p * v >= 0.0);
     }
