@@ -76,12 +76,13 @@ pub(crate) fn run(args: Args) -> Result<ExitCode> {
     let exp = experiment::parse(&text, &source, base)?;
     let inputs: Vec<&std::path::Path> = args.experiment.iter().map(PathBuf::as_path).collect();
     fuzzymap_output::check_distinct(&[&args.out], &inputs)?;
-    let mut out_dir = OutputDir::claim(&args.out, "calibrate")?;
     let config = CalibrationConfig {
         seed: args.seed,
         max_iters: args.max_iters,
         ..CalibrationConfig::default()
     };
+    config.validate()?;
+    let mut out_dir = OutputDir::claim(&args.out, "calibrate")?;
     let progress = bar();
     let cal = calibrate::calibrate(&exp, &config, &progress, &progress)?;
     progress.0.finish_and_clear();
