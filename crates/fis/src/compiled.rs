@@ -18,10 +18,11 @@ use alloc::vec::Vec;
 
 use fuzzymap_real::Real;
 
+use crate::baked::BakedDenseMf;
 use crate::error::{FisError, Result};
-use crate::eval::{finish, linear, Firing, NoFirePolicy};
+use crate::eval::{finish, Firing, NoFirePolicy};
+use crate::grid_kernel::{dense_degrees, grid_segment, grid_sums, piece_degrees, GridSums};
 use crate::kernel::{AnyLine, Kernel, PieceSpec};
-use crate::mf::trimf;
 use crate::model::{AndMethod, Connection, Consequent, Defuzz, Fis, MembershipFn};
 
 /// Most inputs the compiled path handles.
@@ -71,6 +72,86 @@ pub(crate) struct Segment<R> {
     pub(crate) piece: [Piece<R>; MAX_ACTIVE],
 }
 
+impl<R: Real> Segment<R> {
+    /// The pieces of the segment [lo, hi) of a line of trimf MFs `tri` (`lo` None: the
+    /// segment before the first vertex, where no MF is non-zero).
+    fn new(tri: &[[R; 3]], lo: Option<R>, hi: Option<R>, stride: usize) -> Result<Self> {
+        let empty = Piece {
+            edge: Edge::Full,
+            p: R::ZERO,
+            s: R::ONE,
+            d: R::ONE,
+            abc: [R::ZERO; 3],
+            off: 0,
+            mf: None,
+        };
+        let mut seg = Segment {
+            len: 0,
+            piece: [empty; MAX_ACTIVE],
+        };
+        let Some(lo) = lo else {
+            return Ok(seg);
+        };
+        for (m, &[a, b, c]) in tri.iter().enumerate() {
+            // An MF can be non-zero in [lo, hi) iff a <= lo and either c > lo, or c == lo
+            // with a right shoulder (b == c, value 1 at x = c).
+            if !(a <= lo && (c > lo || (c == lo && b == c))) {
+                continue;
+            }
+            let slot = seg
+                .piece
+                .get_mut(seg.len as usize)
+                .ok_or(not_compilable("more than 4 MFs of one input overlap"))?;
+            // In [lo, hi) with a <= lo < c: hi <= b means the rising edge (b is a vertex, so
+            // the segment lies on one side of it), lo >= b falling.
+            let (edge, p, d) = if c == lo || a == c {
+                (Edge::Full, R::ZERO, R::ONE)
+            } else if hi.is_some_and(|h| h <= b) {
+                (Edge::Rising, a, b - a)
+            } else {
+                (Edge::Falling, c, c - b)
+            };
+            *slot = Piece {
+                s: match edge {
+                    Edge::Falling => -R::ONE,
+                    _ => R::ONE,
+                },
+                edge,
+                p,
+                d,
+                abc: [a, b, c],
+                off: m * stride,
+                mf: Some(m),
+            };
+            seg.len += 1;
+        }
+        Ok(seg)
+    }
+
+    /// Pads every segment to the same number of pieces with exact zeros (s = 0): the loops
+    /// then have a fixed trip count (no mispredicted exits), and a zero degree adds exactly
+    /// nothing to Σ w and Σ w z (finite inputs; others take the general path). Returns that
+    /// number, the most MFs active at once.
+    fn pad(segments: &mut [Self]) -> usize {
+        let max_active = segments.iter().map(|s| s.len as usize).max().unwrap_or(0);
+        for seg in segments {
+            for pc in &mut seg.piece[seg.len as usize..max_active] {
+                *pc = Piece {
+                    edge: Edge::Rising,
+                    p: R::ZERO,
+                    s: R::ZERO,
+                    d: R::ONE,
+                    abc: [R::ZERO; 3],
+                    off: 0,
+                    mf: None,
+                };
+            }
+            seg.len = max_active as u8;
+        }
+        max_active
+    }
+}
+
 /// How an input finds its active MFs.
 #[derive(Debug, Clone)]
 pub(crate) enum Active<R> {
@@ -93,22 +174,17 @@ fn small_integer<R: Real>(b: R) -> bool {
     (0.0..=16.0).contains(&bf) && (bf as u32) as f64 - bf == 0.0
 }
 
-/// An MF of a dense input.
-#[derive(Debug, Clone)]
-pub(crate) enum DenseMf<R> {
-    /// gbellmf with b = 2 (grid-initialised ANFIS maps): 1 / (1 + (((x−c)/a)²)²), the very
-    /// operations `gbellmf` performs for b = 2.
-    Bell2 { a: R, c: R },
-    /// gbellmf with any other b > 0 (trained maps): 1 / (1 + exp(b · ln(((x−c)/a)²))),
-    /// t^b as exp(b ln t) instead of `powf` (a few ulps apart; t = 0 gives exp(−∞) = 0 and
-    /// μ = 1 exactly as `powf` does).
-    BellExp { a: R, b: R, c: R },
-    /// Any other MF.
-    Any(MembershipFn<R>),
-}
+/// An MF of a dense input: the baked map's type, so both paths share one `eval`
+/// (`grid_kernel.rs`): gbellmf with b = 2 (grid-initialised ANFIS maps) as
+/// 1 / (1 + (((x−c)/a)²)²), the very operations `gbellmf` performs for b = 2; gbellmf with any
+/// other b > 0 (trained maps) as 1 / (1 + exp(b · ln(((x−c)/a)²))), t^b as exp(b ln t) instead
+/// of `powf` (a few ulps apart; t = 0 gives exp(−∞) = 0 and μ = 1 exactly as `powf` does);
+/// any other MF as itself.
+pub(crate) type DenseMf<R> = BakedDenseMf<R>;
 
-impl<R: Real> DenseMf<R> {
-    fn new(mf: &MembershipFn<R>) -> Self {
+impl<R: Real> BakedDenseMf<R> {
+    /// The dense form of `mf`.
+    pub(crate) fn new(mf: &MembershipFn<R>) -> Self {
         match *mf {
             MembershipFn::Gbellmf([a, b, c]) if b == R::from_f64(2.0) => Self::Bell2 { a, c },
             // Small integer b: `gbellmf` multiplies (no transcendental); keep it.
@@ -116,22 +192,6 @@ impl<R: Real> DenseMf<R> {
                 Self::BellExp { a, b, c }
             }
             _ => Self::Any(mf.clone()),
-        }
-    }
-
-    #[inline(always)]
-    fn eval(&self, x: R) -> R {
-        match self {
-            Self::Bell2 { a, c } => {
-                let u = (x - *c) / *a;
-                let t = u * u;
-                R::ONE / (R::ONE + t * t)
-            }
-            Self::BellExp { a, b, c } => {
-                let u = (x - *c) / *a;
-                R::ONE / (R::ONE + (*b * (u * u).ln()).exp())
-            }
-            Self::Any(mf) => mf.eval(x),
         }
     }
 }
@@ -185,77 +245,12 @@ impl<R: Real> GridInput<R> {
         breaks.sort_by(|a, b| a.partial_cmp(b).unwrap_or(core::cmp::Ordering::Equal));
         breaks.dedup_by(|a, b| a == b);
         let mut segments = Vec::with_capacity(breaks.len() + 1);
-        let mut max_active = 0;
         for j in 0..=breaks.len() {
-            // The segment [lo, hi): an MF can be non-zero there iff a <= lo and either
-            // c > lo, or c == lo with a right shoulder (b == c, value 1 at x = c).
-            let empty = Piece {
-                edge: Edge::Full,
-                p: R::ZERO,
-                s: R::ONE,
-                d: R::ONE,
-                abc: [R::ZERO; 3],
-                off: 0,
-                mf: None,
-            };
-            let mut seg = Segment {
-                len: 0,
-                piece: [empty; MAX_ACTIVE],
-            };
             let lo = j.checked_sub(1).and_then(|k| breaks.get(k)).copied();
             let hi = breaks.get(j).copied();
-            if let Some(lo) = lo {
-                for (m, &[a, b, c]) in tri.iter().enumerate() {
-                    if a <= lo && (c > lo || (c == lo && b == c)) {
-                        let slot = seg
-                            .piece
-                            .get_mut(seg.len as usize)
-                            .ok_or(not_compilable("more than 4 MFs of one input overlap"))?;
-                        // In [lo, hi) with a <= lo < c: hi <= b means the rising edge (b is
-                        // a vertex, so the segment lies on one side of it), lo >= b falling.
-                        let (edge, p, d) = if c == lo || a == c {
-                            (Edge::Full, R::ZERO, R::ONE)
-                        } else if hi.is_some_and(|h| h <= b) {
-                            (Edge::Rising, a, b - a)
-                        } else {
-                            (Edge::Falling, c, c - b)
-                        };
-                        *slot = Piece {
-                            s: match edge {
-                                Edge::Falling => -R::ONE,
-                                _ => R::ONE,
-                            },
-                            edge,
-                            p,
-                            d,
-                            abc: [a, b, c],
-                            off: m * stride,
-                            mf: Some(m),
-                        };
-                        seg.len += 1;
-                    }
-                }
-            }
-            max_active = max_active.max(seg.len as usize);
-            segments.push(seg);
+            segments.push(Segment::new(&tri, lo, hi, stride)?);
         }
-        // Pad every segment to the same number of pieces with exact zeros (s = 0): the loops
-        // then have a fixed trip count (no mispredicted exits), and a zero degree adds
-        // exactly nothing to Σ w and Σ w z (finite inputs; others take the general path).
-        for seg in &mut segments {
-            for pc in &mut seg.piece[seg.len as usize..max_active] {
-                *pc = Piece {
-                    edge: Edge::Rising,
-                    p: R::ZERO,
-                    s: R::ZERO,
-                    d: R::ONE,
-                    abc: [R::ZERO; 3],
-                    off: 0,
-                    mf: None,
-                };
-            }
-            seg.len = max_active as u8;
-        }
+        let max_active = Segment::pad(&mut segments);
         Ok(Self {
             active: Active::Segments { breaks, segments },
             stride,
@@ -298,29 +293,18 @@ impl<R: Real> GridInput<R> {
     /// how many.
     #[inline]
     fn degrees(&self, x: R, mu: &mut [R], off: &mut [usize]) -> usize {
-        let mut n = 0;
         match &self.active {
             Active::Segments { breaks, segments } => {
-                // Few vertices: a branch-free count beats a binary search's mispredictions.
-                let j = if breaks.len() <= 16 {
-                    breaks.iter().map(|b| usize::from(*b <= x)).sum()
-                } else {
-                    breaks.partition_point(|b| *b <= x)
-                };
+                let j = grid_segment(breaks, x);
                 let Some(seg) = segments.get(j) else {
                     return 0;
                 };
                 let pieces = &seg.piece[..seg.len as usize];
-                for ((pc, slot), o) in pieces.iter().zip(mu.iter_mut()).zip(off.iter_mut()) {
-                    *slot = if let Edge::Full = pc.edge {
-                        let [a, b, c] = pc.abc;
-                        trimf(x, a, b, c)
-                    } else {
-                        ((x - pc.p) * pc.s) / pc.d
-                    };
-                    *o = pc.off;
-                    n += 1;
-                }
+                let piece = |pc: &Piece<R>| {
+                    let full = matches!(pc.edge, Edge::Full);
+                    (full, [pc.p, pc.s, pc.d], pc.abc, pc.off)
+                };
+                piece_degrees(pieces, piece, x, mu, off)
             }
             Active::Bell2 { a, c } => {
                 let k = a.len().min(c.len()).min(mu.len()).min(off.len());
@@ -332,17 +316,10 @@ impl<R: Real> GridInput<R> {
                 for (m, o) in off[..k].iter_mut().enumerate() {
                     *o = m * self.stride;
                 }
-                n = k;
+                k
             }
-            Active::Dense(mfs) => {
-                for ((m, (slot, o)), mf) in mu.iter_mut().zip(off.iter_mut()).enumerate().zip(mfs) {
-                    *slot = mf.eval(x);
-                    *o = m * self.stride;
-                    n += 1;
-                }
-            }
+            Active::Dense(mfs) => dense_degrees(mfs, self.stride, x, mu, off),
         }
-        n
     }
 }
 
@@ -393,8 +370,33 @@ impl<R: Real> CompiledGrid<R> {
         if fis.outputs.len() != 1 {
             return Err(not_compilable("more than one output"));
         }
-        let n = fis.inputs.len();
-        if n > MAX_GRID_INPUTS {
+        let combos = Self::combinations(fis)?;
+        let mut inputs = Vec::with_capacity(fis.inputs.len());
+        let mut stride = combos;
+        for v in &fis.inputs {
+            stride /= v.terms.len();
+            let mfs: Vec<MembershipFn<R>> = v.terms.iter().map(|t| t.mf.clone()).collect();
+            inputs.push(GridInput::new(&mfs, stride)?);
+        }
+        if inputs.iter().map(|g| g.max_active).sum::<usize>() > MAX_TOTAL_ACTIVE {
+            return Err(not_compilable("more than 32 MFs active at once"));
+        }
+        let (table, width) = Self::table(fis, &inputs, combos)?;
+        let kernel = Self::kernel(fis, &inputs, &table, width);
+        Ok(Self {
+            inputs,
+            table,
+            width,
+            defuzz: fis.defuzz,
+            midpoint: fis.output_midpoint(0),
+            fis: fis.clone(),
+            kernel,
+        })
+    }
+
+    /// The number of MF combinations of `fis`'s inputs, which must equal its rule count.
+    fn combinations(fis: &Fis<R>) -> Result<usize> {
+        if fis.inputs.len() > MAX_GRID_INPUTS {
             return Err(not_compilable("more than 8 inputs"));
         }
         let mut combos = 1usize;
@@ -412,16 +414,12 @@ impl<R: Real> CompiledGrid<R> {
                 "the rules are not the full grid (one per MF combination)",
             ));
         }
-        let mut inputs = Vec::with_capacity(n);
-        let mut stride = combos;
-        for v in &fis.inputs {
-            stride /= v.terms.len();
-            let mfs: Vec<MembershipFn<R>> = v.terms.iter().map(|t| t.mf.clone()).collect();
-            inputs.push(GridInput::new(&mfs, stride)?);
-        }
-        if inputs.iter().map(|g| g.max_active).sum::<usize>() > MAX_TOTAL_ACTIVE {
-            return Err(not_compilable("more than 32 MFs active at once"));
-        }
+        Ok(combos)
+    }
+
+    /// The consequent table (one row per combination, last input fastest) and its width.
+    fn table(fis: &Fis<R>, inputs: &[GridInput<R>], combos: usize) -> Result<(Vec<R>, usize)> {
+        let n = inputs.len();
         let out = &fis.outputs[0];
         let all_constant = out
             .terms
@@ -438,7 +436,7 @@ impl<R: Real> CompiledGrid<R> {
                 return Err(not_compilable("a rule that is not AND with prod"));
             }
             let mut combo = 0;
-            for (&code, gi) in rule.antecedent.iter().zip(&inputs) {
+            for (&code, gi) in rule.antecedent.iter().zip(inputs) {
                 if code <= 0 {
                     return Err(not_compilable("a NOT or don't-care antecedent"));
                 }
@@ -459,16 +457,7 @@ impl<R: Real> CompiledGrid<R> {
                 }
             }
         }
-        let kernel = Self::kernel(fis, &inputs, &table, width);
-        Ok(Self {
-            inputs,
-            table,
-            width,
-            defuzz: fis.defuzz,
-            midpoint: fis.output_midpoint(0),
-            fis: fis.clone(),
-            kernel,
-        })
+        Ok((table, width))
     }
 
     /// The specialised kernel for one or two trimf inputs (None otherwise).
@@ -559,96 +548,25 @@ impl<R: Real> CompiledGrid<R> {
     /// (out of line: its stack arrays stay off the kernels' path).
     #[inline(never)]
     fn evaluate_grid(&self, inputs: &[R], out: &mut R, policy: NoFirePolicy) -> Result<Firing> {
-        let mut mu = [R::ZERO; MAX_TOTAL_ACTIVE];
-        let mut off = [0usize; MAX_TOTAL_ACTIVE];
-        let mut start = [0usize; MAX_GRID_INPUTS + 1];
-        for (i, (gi, &x)) in self.inputs.iter().zip(inputs).enumerate() {
-            if !x.is_finite() {
-                // NaN or ±∞: exactly the general path's semantics.
+        let degrees = |i: usize, x: R, mu: &mut [R], off: &mut [usize]| {
+            Ok(self.inputs.get(i).map_or(0, |gi| gi.degrees(x, mu, off)))
+        };
+        let table = (self.table.as_slice(), self.width);
+        let den = match grid_sums::<R, MAX_TOTAL_ACTIVE>(inputs, table, degrees)? {
+            GridSums::Sums(num, den) => {
+                *out = num;
+                den
+            }
+            GridSums::NoneActive => R::ZERO,
+            GridSums::NonFinite => {
                 return self
                     .fis
-                    .evaluate(inputs, core::slice::from_mut(out), policy);
+                    .evaluate(inputs, core::slice::from_mut(out), policy)
             }
-            let s = start[i];
-            let k = gi.degrees(x, &mut mu[s..], &mut off[s..]);
-            if k == 0 {
-                let out = core::slice::from_mut(out);
-                return finish(out, R::ZERO, self.defuzz, policy, |_| self.midpoint);
-            }
-            start[i + 1] = s + k;
-        }
-        let (num, den) = self.accumulate(inputs, &mu, &off, &start);
-        *out = num;
+        };
         finish(core::slice::from_mut(out), den, self.defuzz, policy, |_| {
             self.midpoint
         })
-    }
-
-    /// The rule output z of combination `combo` at `x`.
-    #[inline(always)]
-    fn z(&self, combo: usize, x: &[R]) -> R {
-        let o = combo * self.width;
-        if self.width == 1 {
-            self.table.get(o).copied().unwrap_or(R::ZERO)
-        } else {
-            self.table
-                .get(o..o + self.width)
-                .map_or(R::ZERO, |p| linear(p, x))
-        }
-    }
-
-    /// Σ w z and Σ w over the active combinations (odometer, last input fastest).
-    #[inline]
-    fn accumulate(
-        &self,
-        x: &[R],
-        mu: &[R; MAX_TOTAL_ACTIVE],
-        off: &[usize; MAX_TOTAL_ACTIVE],
-        start: &[usize; MAX_GRID_INPUTS + 1],
-    ) -> (R, R) {
-        let n = self.inputs.len();
-        let (mut num, mut den) = (R::ZERO, R::ZERO);
-        if n == 2 {
-            // The paper's maps: two nested loops, same order and products as the odometer.
-            for p0 in start[0]..start[1] {
-                let (w0, o0) = (mu[p0], off[p0]);
-                for p1 in start[1]..start[2] {
-                    let w = w0 * mu[p1];
-                    den += w;
-                    num += w * self.z(o0 + off[p1], x);
-                }
-            }
-            return (num, den);
-        }
-        // pos[j]: index into mu/off of input j's current MF (from start[j] to start[j+1]).
-        let mut pos = *start;
-        let mut pw = [R::ONE; MAX_GRID_INPUTS + 1];
-        let mut po = [0usize; MAX_GRID_INPUTS + 1];
-        let mut from = 0;
-        loop {
-            for j in from..n {
-                let p = pos[j];
-                pw[j + 1] = if j == 0 { mu[p] } else { pw[j] * mu[p] };
-                po[j + 1] = po[j] + off[p];
-            }
-            let w = pw[n];
-            den += w;
-            num += w * self.z(po[n], x);
-            // Advance the odometer.
-            let mut i = n;
-            loop {
-                if i == 0 {
-                    return (num, den);
-                }
-                i -= 1;
-                pos[i] += 1;
-                if pos[i] < start[i + 1] {
-                    break;
-                }
-                pos[i] = start[i];
-            }
-            from = i;
-        }
     }
 }
 

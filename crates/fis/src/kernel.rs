@@ -129,25 +129,117 @@ impl<R: Real, const K: usize> Line<R, K> {
     /// As [`Line::degrees`], with the segment index.
     #[inline(always)]
     fn degrees_at(&self, x: R) -> ([R; K], [usize; K], usize) {
-        // Few vertices: a branch-free count beats a binary search's mispredictions.
-        let j: usize = self.breaks.iter().map(|b| usize::from(*b <= x)).sum();
+        let j = segment(&self.breaks, x);
         let Some(seg) = self.segs.get(j) else {
             return ([R::ZERO; K], [0; K], j);
         };
+        (seg.slots().degrees(x, &self.abc), seg.off, j)
+    }
+}
+
+impl<R, const K: usize> Seg<R, K> {
+    /// This segment's slots, borrowed (the shared kernel's view).
+    #[inline(always)]
+    fn slots(&self) -> Slots<'_, R, K> {
+        Slots {
+            p: &self.p,
+            k: &self.k,
+            mf: &self.mf,
+            exact: self.exact,
+        }
+    }
+}
+
+/// The segment of a finite `x` on a line with sorted distinct `breaks`: how many vertices are
+/// ≤ x (segment j covers `[breaks[j − 1], breaks[j])`).
+///
+/// The same index either way: on Arm (no FPU or a slow compare, no branch predictor) a binary
+/// search does log₂ n comparisons; elsewhere a branch-free count beats a binary search's
+/// mispredictions for the few vertices of a map.
+#[inline(always)]
+pub(crate) fn segment<R: Real>(breaks: &[R], x: R) -> usize {
+    if cfg!(target_arch = "arm") {
+        breaks.partition_point(|b| *b <= x)
+    } else {
+        breaks.iter().map(|b| usize::from(*b <= x)).sum()
+    }
+}
+
+/// The `K` slots of one segment, borrowed: the one trimf kernel of the compiled [`Line`] and of
+/// a baked map's `KernelLine` (which hold the same data, owned or in flash).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Slots<'a, R, const K: usize> {
+    /// a (rising edge) or c (falling edge) per slot.
+    pub(crate) p: &'a [R; K],
+    /// 1/(b − a) (rising) or −1/(c − b) (falling) per slot, 1/unit of the input.
+    pub(crate) k: &'a [R; K],
+    /// The MF index per slot ([`NONE`] for padding), for `exact` segments.
+    pub(crate) mf: &'a [u8; K],
+    /// Evaluate every slot with the full `trimf`.
+    pub(crate) exact: bool,
+}
+
+impl<R: Real, const K: usize> Slots<'_, R, K> {
+    /// The K degrees at a finite `x` in this segment: μ = (x − p)·k per slot, or MATLAB's
+    /// `trimf` of `abc[mf]` where the segment is `exact` (0 in padding slots).
+    #[inline(always)]
+    pub(crate) fn degrees(&self, x: R, abc: &[[R; 3]]) -> [R; K] {
         let mut mu = [R::ZERO; K];
-        if seg.exact {
-            for (m, &i) in mu.iter_mut().zip(&seg.mf) {
-                if let Some(&[a, b, c]) = self.abc.get(usize::from(i)) {
+        if self.exact {
+            for (m, &i) in mu.iter_mut().zip(self.mf) {
+                if let Some(&[a, b, c]) = abc.get(usize::from(i)) {
                     *m = trimf(x, a, b, c);
                 }
             }
         } else {
-            for ((m, &p), &k) in mu.iter_mut().zip(&seg.p).zip(&seg.k) {
+            for ((m, &p), &k) in mu.iter_mut().zip(self.p).zip(self.k) {
                 *m = (x - p) * k;
             }
         }
-        (mu, seg.off, j)
+        mu
     }
+}
+
+/// Σ w z and Σ w of a one-input map's `K` slots (degrees `mu`, consequents `[p, r]` per slot:
+/// z = p·x + r when `linear`, else r).
+#[inline(always)]
+pub(crate) fn one_sums<R: Real, const K: usize>(
+    mu: &[R; K],
+    zs: &[[R; 2]; K],
+    x: R,
+    linear: bool,
+) -> (R, R) {
+    let (mut num, mut den) = (R::ZERO, R::ZERO);
+    for (&w, &[p, r]) in mu.iter().zip(zs) {
+        let z = if linear { p * x + r } else { r };
+        den += w;
+        num += w * z;
+    }
+    (num, den)
+}
+
+/// Σ w z and Σ w of a two-input map over its K0 × K1 active combinations (second input
+/// fastest): w = μ0 μ1, z from `z[off0 + off1]` = `[p1, p2, r]` (p1 x0 + p2 x1 + r when
+/// `linear`, else r; 0 past the table).
+#[inline(always)]
+pub(crate) fn two_sums<R: Real, const K0: usize, const K1: usize>(
+    (mu0, off0): (&[R; K0], &[usize; K0]),
+    (mu1, off1): (&[R; K1], &[usize; K1]),
+    z: &[[R; 3]],
+    (x0, x1): (R, R),
+    linear: bool,
+) -> (R, R) {
+    let (mut num, mut den) = (R::ZERO, R::ZERO);
+    for (&w0, &o0) in mu0.iter().zip(off0) {
+        for (&w1, &o1) in mu1.iter().zip(off1) {
+            let w = w0 * w1;
+            let [p1, p2, r] = z.get(o0 + o1).copied().unwrap_or([R::ZERO; 3]);
+            let z = if linear { p1 * x0 + p2 * x1 + r } else { r };
+            den += w;
+            num += w * z;
+        }
+    }
+    (num, den)
 }
 
 /// A one-input map: Σ w z and Σ w over the `K` active MFs.
@@ -183,14 +275,10 @@ impl<R: Real, const K: usize> One<R, K> {
     #[inline(always)]
     fn sums(&self, x: R) -> (R, R) {
         let (mu, _, j) = self.line.degrees_at(x);
-        let zs = self.z.get(j).copied().unwrap_or([[R::ZERO; 2]; K]);
-        let (mut num, mut den) = (R::ZERO, R::ZERO);
-        for (&w, &[p, r]) in mu.iter().zip(&zs) {
-            let z = if self.linear { p * x + r } else { r };
-            den += w;
-            num += w * z;
+        match self.z.get(j) {
+            Some(zs) => one_sums(&mu, zs, x, self.linear),
+            None => one_sums(&mu, &[[R::ZERO; 2]; K], x, self.linear),
         }
-        (num, den)
     }
 }
 
@@ -209,21 +297,7 @@ impl<R: Real, const K0: usize, const K1: usize> Two<R, K0, K1> {
     fn sums(&self, x0: R, x1: R) -> (R, R) {
         let (mu0, off0) = self.l0.degrees(x0);
         let (mu1, off1) = self.l1.degrees(x1);
-        let (mut num, mut den) = (R::ZERO, R::ZERO);
-        for (&w0, &o0) in mu0.iter().zip(&off0) {
-            for (&w1, &o1) in mu1.iter().zip(&off1) {
-                let w = w0 * w1;
-                let [p1, p2, r] = self.z.get(o0 + o1).copied().unwrap_or([R::ZERO; 3]);
-                let z = if self.linear {
-                    p1 * x0 + p2 * x1 + r
-                } else {
-                    r
-                };
-                den += w;
-                num += w * z;
-            }
-        }
-        (num, den)
+        two_sums((&mu0, &off0), (&mu1, &off1), &self.z, (x0, x1), self.linear)
     }
 }
 

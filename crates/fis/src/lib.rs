@@ -15,6 +15,7 @@ mod evaluator;
 pub mod export;
 #[cfg(feature = "std")]
 mod fisfile;
+mod grid_kernel;
 mod kernel;
 mod map;
 mod mf;

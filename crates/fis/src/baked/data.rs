@@ -9,7 +9,7 @@ use super::{
     BakedConsequent, BakedDenseMf, BakedFis, BakedGrid, BakedMap, FastPath, GridInput, GridPiece,
     KernelLine, OneKernel, PieceEdge, TwoKernel,
 };
-use crate::compiled::{Active, CompiledGrid, DenseMf, Edge};
+use crate::compiled::{Active, CompiledGrid, Edge};
 use crate::error::{FisError, Result};
 use crate::evaluator::Evaluator;
 use crate::kernel::{Kernel, Line, One, Two};
@@ -270,18 +270,6 @@ fn two<R: Real, const K0: usize, const K1: usize>(k: &Two<R, K0, K1>) -> Result<
     ))
 }
 
-fn dense_mf<R: Real>(d: &DenseMf<R>) -> BakedDenseMf<R> {
-    match d {
-        DenseMf::Bell2 { a, c } => BakedDenseMf::Bell2 { a: *a, c: *c },
-        DenseMf::BellExp { a, b, c } => BakedDenseMf::BellExp {
-            a: *a,
-            b: *b,
-            c: *c,
-        },
-        DenseMf::Any(mf) => BakedDenseMf::Any(mf.clone()),
-    }
-}
-
 /// The compiled data of `c`: its kernel, or its general grid.
 fn fast<R: Real>(c: &CompiledGrid<R>) -> Result<FastData<R>> {
     if let Some(kernel) = &c.kernel {
@@ -346,7 +334,7 @@ fn fast<R: Real>(c: &CompiledGrid<R>) -> Result<FastData<R>> {
                     len: u32_of(mfs.len())?,
                     stride,
                 });
-                dense.extend(mfs.iter().map(dense_mf));
+                dense.extend(mfs.iter().cloned());
             }
         }
     }

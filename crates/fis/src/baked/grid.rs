@@ -5,12 +5,13 @@ use fuzzymap_real::Real;
 
 use super::general::invalid;
 use super::{
-    BakedDenseMf, BakedFis, BakedGrid, GridInput, KernelLine, OneKernel, PieceEdge, TwoKernel,
+    BakedFis, BakedGrid, GridInput, GridPiece, KernelLine, OneKernel, PieceEdge, TwoKernel,
 };
-use crate::compiled::{MAX_ACTIVE, MAX_GRID_INPUTS};
+use crate::compiled::MAX_GRID_INPUTS;
 use crate::error::{FisError, Result};
-use crate::eval::{finish, linear, Firing, NoFirePolicy};
-use crate::mf::trimf;
+use crate::eval::{finish, Firing, NoFirePolicy};
+use crate::grid_kernel::{dense_degrees, grid_segment, grid_sums, piece_degrees, GridSums};
+use crate::kernel::{one_sums, segment, two_sums, Slots};
 
 /// Most active MFs over all inputs (as the compiled path).
 const MAX_TOTAL_ACTIVE: usize = 32;
@@ -42,30 +43,11 @@ fn done<R: Real>(
     })
 }
 
-impl<R: Real> BakedDenseMf<R> {
-    #[inline(always)]
-    fn eval(&self, x: R) -> R {
-        match self {
-            Self::Bell2 { a, c } => {
-                let u = (x - *c) / *a;
-                let t = u * u;
-                R::ONE / (R::ONE + t * t)
-            }
-            Self::BellExp { a, b, c } => {
-                let u = (x - *c) / *a;
-                R::ONE / (R::ONE + (*b * (u * u).ln()).exp())
-            }
-            Self::Any(mf) => mf.eval(x),
-        }
-    }
-}
-
 impl<R: Real> BakedGrid<'_, R> {
     /// Input `gi`'s active degrees and offsets into `mu`/`off`; how many.
     #[inline]
     fn degrees(&self, gi: &GridInput, x: R, mu: &mut [R], off: &mut [usize]) -> Result<usize> {
-        let mut n = 0;
-        match *gi {
+        let n = match *gi {
             GridInput::Segments {
                 at,
                 breaks,
@@ -78,100 +60,26 @@ impl<R: Real> BakedGrid<'_, R> {
                     .breaks
                     .get(at..at + nb)
                     .ok_or(invalid("grid vertices"))?;
-                let j = if breaks.len() <= 16 {
-                    breaks.iter().map(|b| usize::from(*b <= x)).sum()
-                } else {
-                    breaks.partition_point(|b| *b <= x)
-                };
+                let j = grid_segment(breaks, x);
                 let slots = usize::from(slots);
                 let from = piece_at as usize + j * slots;
                 let pieces = self
                     .pieces
                     .get(from..from + slots)
                     .ok_or(invalid("grid pieces"))?;
-                for ((pc, slot), o) in pieces.iter().zip(mu.iter_mut()).zip(off.iter_mut()) {
-                    *slot = if let PieceEdge::Full = pc.edge {
-                        let [a, b, c] = pc.abc;
-                        trimf(x, a, b, c)
-                    } else {
-                        ((x - pc.p) * pc.s) / pc.d
-                    };
-                    *o = pc.off as usize;
-                    n += 1;
-                }
+                let piece = |pc: &GridPiece<R>| {
+                    let full = matches!(pc.edge, PieceEdge::Full);
+                    (full, [pc.p, pc.s, pc.d], pc.abc, pc.off as usize)
+                };
+                piece_degrees(pieces, piece, x, mu, off)
             }
             GridInput::Dense { at, len, stride } => {
                 let (at, len) = (at as usize, len as usize);
                 let mfs = self.dense.get(at..at + len).ok_or(invalid("dense MFs"))?;
-                for ((m, (slot, o)), mf) in mu.iter_mut().zip(off.iter_mut()).enumerate().zip(mfs) {
-                    *slot = mf.eval(x);
-                    *o = m * stride as usize;
-                    n += 1;
-                }
+                dense_degrees(mfs, stride as usize, x, mu, off)
             }
-        }
+        };
         Ok(n)
-    }
-
-    #[inline(always)]
-    fn z(&self, combo: usize, x: &[R]) -> R {
-        let w = self.width as usize;
-        let o = combo * w;
-        if w == 1 {
-            self.table.get(o).copied().unwrap_or(R::ZERO)
-        } else {
-            self.table.get(o..o + w).map_or(R::ZERO, |p| linear(p, x))
-        }
-    }
-
-    /// Σ w z and Σ w over the active combinations (as `CompiledGrid::accumulate`).
-    fn accumulate(
-        &self,
-        x: &[R],
-        mu: &[R; MAX_TOTAL_ACTIVE],
-        off: &[usize; MAX_TOTAL_ACTIVE],
-        start: &[usize; MAX_GRID_INPUTS + 1],
-    ) -> (R, R) {
-        let n = self.inputs.len();
-        let (mut num, mut den) = (R::ZERO, R::ZERO);
-        if n == 2 {
-            for p0 in start[0]..start[1] {
-                let (w0, o0) = (mu[p0], off[p0]);
-                for p1 in start[1]..start[2] {
-                    let w = w0 * mu[p1];
-                    den += w;
-                    num += w * self.z(o0 + off[p1], x);
-                }
-            }
-            return (num, den);
-        }
-        let mut pos = *start;
-        let mut pw = [R::ONE; MAX_GRID_INPUTS + 1];
-        let mut po = [0usize; MAX_GRID_INPUTS + 1];
-        let mut from = 0;
-        loop {
-            for j in from..n {
-                let p = pos[j];
-                pw[j + 1] = if j == 0 { mu[p] } else { pw[j] * mu[p] };
-                po[j + 1] = po[j] + off[p];
-            }
-            let w = pw[n];
-            den += w;
-            num += w * self.z(po[n], x);
-            let mut i = n;
-            loop {
-                if i == 0 {
-                    return (num, den);
-                }
-                i -= 1;
-                pos[i] += 1;
-                if pos[i] < start[i + 1] {
-                    break;
-                }
-                pos[i] = start[i];
-            }
-            from = i;
-        }
     }
 }
 
@@ -187,61 +95,58 @@ pub(super) fn evaluate_grid<R: Real>(
         return Err(invalid("more than 8 grid inputs"));
     }
     let out = check(g.inputs.len(), inputs, outputs)?;
-    let mut mu = [R::ZERO; MAX_TOTAL_ACTIVE];
-    let mut off = [0usize; MAX_TOTAL_ACTIVE];
-    let mut start = [0usize; MAX_GRID_INPUTS + 1];
-    for (i, (gi, &x)) in g.inputs.iter().zip(inputs).enumerate() {
-        if !x.is_finite() {
-            return fis.evaluate(inputs, core::slice::from_mut(out), policy);
+    // Room for the MFs active at once, no more: the arrays are zeroed on every call.
+    let active: usize = g
+        .inputs
+        .iter()
+        .map(|gi| match *gi {
+            GridInput::Segments { slots, .. } => usize::from(slots),
+            GridInput::Dense { len, .. } => len as usize,
+        })
+        .sum();
+    let table = (g.table, g.width as usize);
+    let degrees = |i: usize, x: R, mu: &mut [R], off: &mut [usize]| match g.inputs.get(i) {
+        Some(gi) => g.degrees(gi, x, mu, off),
+        None => Ok(0),
+    };
+    let sums = match active {
+        0..=8 => grid_sums::<R, 8>(inputs, table, degrees)?,
+        9..=16 => grid_sums::<R, 16>(inputs, table, degrees)?,
+        _ => grid_sums::<R, MAX_TOTAL_ACTIVE>(inputs, table, degrees)?,
+    };
+    match sums {
+        GridSums::Sums(num, den) => {
+            *out = num;
+            done(fis, out, den, policy)
         }
-        let s = start[i];
-        let k = g.degrees(gi, x, &mut mu[s..], &mut off[s..])?;
-        if k == 0 {
-            return done(fis, out, R::ZERO, policy);
-        }
-        start[i + 1] = s + k;
+        GridSums::NoneActive => done(fis, out, R::ZERO, policy),
+        GridSums::NonFinite => fis.evaluate(inputs, core::slice::from_mut(out), policy),
     }
-    let (num, den) = g.accumulate(inputs, &mu, &off, &start);
-    *out = num;
-    done(fis, out, den, policy)
 }
 
 impl<R: Real> KernelLine<'_, R> {
-    /// The slot degrees, offsets and the segment index at a finite `x` (as `Line::degrees_at`).
+    /// Segment `j`'s `K` slots and offsets, borrowed from the flat arrays (no copy).
     #[inline(always)]
-    fn degrees_at(&self, x: R) -> Result<([R; MAX_ACTIVE], [usize; MAX_ACTIVE], usize)> {
-        let j: usize = self.breaks.iter().map(|b| usize::from(*b <= x)).sum();
-        let k = usize::from(self.slots);
-        if k > MAX_ACTIVE {
-            return Err(invalid("more than 4 kernel slots"));
-        }
-        let (lo, hi) = (j * k, j * k + k);
-        let (Some(p), Some(kk), Some(off), Some(mf), Some(&exact)) = (
-            self.p.get(lo..hi),
-            self.k.get(lo..hi),
-            self.off.get(lo..hi),
-            self.mf.get(lo..hi),
-            self.exact.get(j),
-        ) else {
-            return Err(invalid("kernel segments"));
-        };
-        let mut mu = [R::ZERO; MAX_ACTIVE];
-        let mut o = [0usize; MAX_ACTIVE];
-        for (d, s) in o.iter_mut().zip(off) {
-            *d = *s as usize;
-        }
-        if exact {
-            for (m, &i) in mu.iter_mut().zip(mf) {
-                if let Some(&[a, b, c]) = self.abc.get(usize::from(i)) {
-                    *m = trimf(x, a, b, c);
-                }
-            }
-        } else {
-            for ((m, &p), &k) in mu.iter_mut().zip(p).zip(kk) {
-                *m = (x - p) * k;
-            }
-        }
-        Ok((mu, o, j))
+    fn slots<const K: usize>(&self, j: usize) -> Option<(Slots<'_, R, K>, &[u32; K])> {
+        let (lo, hi) = (j * K, j * K + K);
+        Some((
+            Slots {
+                p: self.p.get(lo..hi)?.try_into().ok()?,
+                k: self.k.get(lo..hi)?.try_into().ok()?,
+                mf: self.mf.get(lo..hi)?.try_into().ok()?,
+                exact: *self.exact.get(j)?,
+            },
+            self.off.get(lo..hi)?.try_into().ok()?,
+        ))
+    }
+
+    /// The `K` slot degrees, offsets and the segment index at a finite `x` (as
+    /// `Line::degrees_at`, through the same kernel).
+    #[inline(always)]
+    fn degrees_at<const K: usize>(&self, x: R) -> Result<([R; K], [usize; K], usize)> {
+        let j = segment(self.breaks, x);
+        let (slots, off) = self.slots::<K>(j).ok_or(invalid("kernel segments"))?;
+        Ok((slots.degrees(x, self.abc), off.map(|o| o as usize), j))
     }
 }
 
@@ -258,20 +163,26 @@ pub(super) fn evaluate_one<R: Real>(
     if !x.is_finite() {
         return fis.evaluate(inputs, core::slice::from_mut(out), policy);
     }
-    let (mu, _, j) = kernel.line.degrees_at(x)?;
-    let k = usize::from(kernel.line.slots);
-    let zs = kernel
-        .z
-        .get(j * k..j * k + k)
-        .ok_or(invalid("kernel consequents"))?;
-    let (mut num, mut den) = (R::ZERO, R::ZERO);
-    for (&w, &[p, r]) in mu[..k].iter().zip(zs) {
-        let z = if kernel.linear { p * x + r } else { r };
-        den += w;
-        num += w * z;
-    }
+    let (num, den) = match kernel.line.slots {
+        2 => one::<R, 2>(kernel, x)?,
+        3 => one::<R, 3>(kernel, x)?,
+        4 => one::<R, 4>(kernel, x)?,
+        _ => return Err(invalid("kernel slots other than 2, 3 or 4")),
+    };
     *out = num;
     done(fis, out, den, policy)
+}
+
+/// Σ w z and Σ w of a one-input kernel with `K` slots.
+#[inline(always)]
+fn one<R: Real, const K: usize>(kernel: &OneKernel<'_, R>, x: R) -> Result<(R, R)> {
+    let (mu, _, j) = kernel.line.degrees_at::<K>(x)?;
+    let zs: &[[R; 2]; K] = kernel
+        .z
+        .get(j * K..j * K + K)
+        .and_then(|z| z.try_into().ok())
+        .ok_or(invalid("kernel consequents"))?;
+    Ok(one_sums(&mu, zs, x, kernel.linear))
 }
 
 /// The two-input kernel (as `Two::sums`), the general path for non-finite inputs.
@@ -287,23 +198,31 @@ pub(super) fn evaluate_two<R: Real>(
     if !(x0.is_finite() && x1.is_finite()) {
         return fis.evaluate(inputs, core::slice::from_mut(out), policy);
     }
-    let (mu0, off0, _) = kernel.l0.degrees_at(x0)?;
-    let (mu1, off1, _) = kernel.l1.degrees_at(x1)?;
-    let (k0, k1) = (usize::from(kernel.l0.slots), usize::from(kernel.l1.slots));
-    let (mut num, mut den) = (R::ZERO, R::ZERO);
-    for (&w0, &o0) in mu0[..k0].iter().zip(&off0[..k0]) {
-        for (&w1, &o1) in mu1[..k1].iter().zip(&off1[..k1]) {
-            let w = w0 * w1;
-            let [p1, p2, r] = kernel.z.get(o0 + o1).copied().unwrap_or([R::ZERO; 3]);
-            let z = if kernel.linear {
-                p1 * x0 + p2 * x1 + r
-            } else {
-                r
-            };
-            den += w;
-            num += w * z;
-        }
-    }
+    let x = (x0, x1);
+    let (num, den) = match (kernel.l0.slots, kernel.l1.slots) {
+        (2, 2) => two::<R, 2, 2>(kernel, x)?,
+        (2, 3) => two::<R, 2, 3>(kernel, x)?,
+        (3, 2) => two::<R, 3, 2>(kernel, x)?,
+        (3, 3) => two::<R, 3, 3>(kernel, x)?,
+        _ => return Err(invalid("two-input kernel slots other than 2 or 3")),
+    };
     *out = num;
     done(fis, out, den, policy)
+}
+
+/// Σ w z and Σ w of a two-input kernel with K0 × K1 slots.
+#[inline(always)]
+fn two<R: Real, const K0: usize, const K1: usize>(
+    kernel: &TwoKernel<'_, R>,
+    (x0, x1): (R, R),
+) -> Result<(R, R)> {
+    let (mu0, off0, _) = kernel.l0.degrees_at::<K0>(x0)?;
+    let (mu1, off1, _) = kernel.l1.degrees_at::<K1>(x1)?;
+    Ok(two_sums(
+        (&mu0, &off0),
+        (&mu1, &off1),
+        kernel.z,
+        (x0, x1),
+        kernel.linear,
+    ))
 }
