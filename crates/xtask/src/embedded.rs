@@ -51,7 +51,7 @@ pub struct Args {
 const PROFILE: &str =
     "release: opt-level = 3, lto = \"fat\", codegen-units = 1, panic = \"abort\" (embedded/Cargo.toml)";
 /// How many functions `top_functions` lists.
-const TOP: usize = 8;
+const TOP: usize = 16;
 
 fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")

@@ -33,7 +33,7 @@ impl<R: Real> BakedFis<'_, R> {
         let hi = self.mf_start.get(i + 1).copied().map(usize::from);
         lo.zip(hi)
             .and_then(|(lo, hi)| self.mfs.get(lo..hi))
-            .ok_or(invalid("input MF ranges"))
+            .ok_or_else(|| invalid("input MF ranges"))
     }
 
     /// Evaluates with [`Fis::evaluate`](crate::Fis::evaluate)'s semantics and operations.
@@ -72,7 +72,7 @@ impl<R: Real> BakedFis<'_, R> {
         }
         let degree = |i: usize, k: usize| -> Result<R> {
             let mfs = self.input_mfs(i)?;
-            let mf = mfs.get(k).ok_or(invalid("antecedent code"))?;
+            let mf = mfs.get(k).ok_or_else(|| invalid("antecedent code"))?;
             if cached {
                 Ok(cache[usize::from(self.mf_start[i]) + k])
             } else {
@@ -159,19 +159,19 @@ impl<R: Real> BakedFis<'_, R> {
                     .ok()
                     .and_then(|c| t.get(c.wrapping_sub(1)))
             })
-            .ok_or(invalid("consequent code"))?;
+            .ok_or_else(|| invalid("consequent code"))?;
         match *term {
             BakedConsequent::Constant(at) => self
                 .coefs
                 .get(at as usize)
                 .copied()
-                .ok_or(invalid("coefficients")),
+                .ok_or_else(|| invalid("coefficients")),
             BakedConsequent::Linear(at) => {
                 let at = at as usize;
                 let p = self
                     .coefs
                     .get(at..at + x.len() + 1)
-                    .ok_or(invalid("coefficients"))?;
+                    .ok_or_else(|| invalid("coefficients"))?;
                 Ok(linear(p, x))
             }
         }

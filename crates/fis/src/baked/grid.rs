@@ -59,14 +59,14 @@ impl<R: Real> BakedGrid<'_, R> {
                 let breaks = self
                     .breaks
                     .get(at..at + nb)
-                    .ok_or(invalid("grid vertices"))?;
+                    .ok_or_else(|| invalid("grid vertices"))?;
                 let j = grid_segment(breaks, x);
                 let slots = usize::from(slots);
                 let from = piece_at as usize + j * slots;
                 let pieces = self
                     .pieces
                     .get(from..from + slots)
-                    .ok_or(invalid("grid pieces"))?;
+                    .ok_or_else(|| invalid("grid pieces"))?;
                 let piece = |pc: &GridPiece<R>| {
                     let full = matches!(pc.edge, PieceEdge::Full);
                     (full, [pc.p, pc.s, pc.d], pc.abc, pc.off as usize)
@@ -75,7 +75,10 @@ impl<R: Real> BakedGrid<'_, R> {
             }
             GridInput::Dense { at, len, stride } => {
                 let (at, len) = (at as usize, len as usize);
-                let mfs = self.dense.get(at..at + len).ok_or(invalid("dense MFs"))?;
+                let mfs = self
+                    .dense
+                    .get(at..at + len)
+                    .ok_or_else(|| invalid("dense MFs"))?;
                 dense_degrees(mfs, stride as usize, x, mu, off)
             }
         };
@@ -145,7 +148,9 @@ impl<R: Real> KernelLine<'_, R> {
     #[inline(always)]
     fn degrees_at<const K: usize>(&self, x: R) -> Result<([R; K], [usize; K], usize)> {
         let j = segment(self.breaks, x);
-        let (slots, off) = self.slots::<K>(j).ok_or(invalid("kernel segments"))?;
+        let (slots, off) = self
+            .slots::<K>(j)
+            .ok_or_else(|| invalid("kernel segments"))?;
         Ok((slots.degrees(x, self.abc), off.map(|o| o as usize), j))
     }
 }
@@ -181,7 +186,7 @@ fn one<R: Real, const K: usize>(kernel: &OneKernel<'_, R>, x: R) -> Result<(R, R
         .z
         .get(j * K..j * K + K)
         .and_then(|z| z.try_into().ok())
-        .ok_or(invalid("kernel consequents"))?;
+        .ok_or_else(|| invalid("kernel consequents"))?;
     Ok(one_sums(&mu, zs, x, kernel.linear))
 }
 
