@@ -114,17 +114,18 @@ pub(crate) fn accumulate<R: Real, const N: usize>(
 ) -> (R, R) {
     let n = x.len().min(MAX_GRID_INPUTS);
     let (mut num, mut den) = (R::ZERO, R::ZERO);
-    if n == 2 {
-        // The paper's maps: two nested loops, same order and products as the odometer.
-        for p0 in start[0]..start[1] {
-            let (w0, o0) = (mu[p0], off[p0]);
-            for p1 in start[1]..start[2] {
-                let w = w0 * mu[p1];
-                den += w;
-                num += w * combo_z(table, width, o0 + off[p1], x);
-            }
-        }
-        return (num, den);
+    if let [x0, x1] = *x {
+        // The paper's maps: two nested loops, same order and products as the odometer, and
+        // the consequent unrolled per width with `linear`'s operations in its order.
+        return match width {
+            1 => two_input_sums(mu, off, start, |c| table.get(c).copied().unwrap_or(R::ZERO)),
+            3 => two_input_sums(mu, off, start, |c| {
+                table
+                    .get(3 * c..3 * c + 3)
+                    .map_or(R::ZERO, |p| ((R::ZERO + p[0] * x0) + p[1] * x1) + p[2])
+            }),
+            _ => two_input_sums(mu, off, start, |c| combo_z(table, width, c, x)),
+        };
     }
     // pos[j]: index into mu/off of input j's current MF (from start[j] to start[j+1]).
     let mut pos = *start;
@@ -155,6 +156,27 @@ pub(crate) fn accumulate<R: Real, const N: usize>(
         }
         from = i;
     }
+}
+
+/// Σ w z and Σ w over the two inputs' active combinations (second fastest), z of combination
+/// c given by `z(c)`.
+#[inline(always)]
+fn two_input_sums<R: Real, const N: usize>(
+    mu: &[R; N],
+    off: &[usize; N],
+    start: &[usize; MAX_GRID_INPUTS + 1],
+    z: impl Fn(usize) -> R,
+) -> (R, R) {
+    let (mut num, mut den) = (R::ZERO, R::ZERO);
+    for p0 in start[0]..start[1] {
+        let (w0, o0) = (mu[p0], off[p0]);
+        for p1 in start[1]..start[2] {
+            let w = w0 * mu[p1];
+            den += w;
+            num += w * z(o0 + off[p1]);
+        }
+    }
+    (num, den)
 }
 
 /// What the general grid path found at a point.
