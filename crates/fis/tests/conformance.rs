@@ -230,3 +230,55 @@ fn non_finite_inputs_match_the_general_path() {
         }
     }
 }
+
+/// Whether the compiled grid path of `fis` is documented as bit-identical to the general path:
+/// no trimf input (those take the reciprocal kernels) and no gbellmf with a non-integer b (raised
+/// as exp(b ln t)); see `CompiledGrid`.
+fn grid_path_is_exact(fis: &Fis<f64>) -> bool {
+    use fuzzymap_fis::MembershipFn;
+    fis.inputs.iter().all(|v| {
+        v.terms.iter().all(|t| match t.mf {
+            MembershipFn::Trimf(_) => false,
+            MembershipFn::Gbellmf([_, b, _]) => b.fract() == 0.0,
+            _ => true,
+        })
+    })
+}
+
+/// The general compiled grid path (shared with the baked maps, `grid_kernel.rs`) gives the
+/// general path's bits on every row and on a dense sweep of each set's input ranges.
+#[test]
+fn the_general_grid_path_is_bit_identical_to_the_general_path() {
+    let mut checked = Vec::new();
+    for set in sets() {
+        let Ok(c) = CompiledGrid::compile(&set.fis) else {
+            continue;
+        };
+        if !grid_path_is_exact(&set.fis) {
+            continue;
+        }
+        let mut points: Vec<Vec<f64>> = set.rows.iter().map(|(x, _)| x.clone()).collect();
+        for k in 0..=40 {
+            let t = f64::from(k) / 40.0;
+            let x = set
+                .fis
+                .inputs
+                .iter()
+                .map(|v| v.range[0] + t * (v.range[1] - v.range[0]));
+            points.push(x.collect());
+        }
+        for x in &points {
+            let (mut a, mut b) = ([0.0], [0.0]);
+            let fa = set.fis.evaluate(x, &mut a, NoFirePolicy::Midpoint).unwrap();
+            let fb = c.evaluate(x, &mut b, NoFirePolicy::Midpoint).unwrap();
+            assert_eq!(fa, fb, "{} at {x:?}", set.name);
+            assert_eq!(a[0].to_bits(), b[0].to_bits(), "{} at {x:?}", set.name);
+        }
+        checked.push(set.name);
+    }
+    // The gbellmf b = 2 grids with linear consequents (the ANFIS-initialised maps) are among them.
+    assert!(
+        checked.iter().any(|s| s.starts_with("t03")),
+        "no exact grid set checked: {checked:?}"
+    );
+}
