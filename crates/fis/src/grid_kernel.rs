@@ -104,7 +104,7 @@ fn combo_z<R: Real>(table: &[R], width: usize, combo: usize, x: &[R]) -> R {
 
 /// Σ w z and Σ w over the active combinations of the `x.len()` inputs (odometer, last input
 /// fastest): input j's degrees and offsets are `mu[start[j]..start[j + 1]]`, `off[…]`.
-#[inline(always)]
+#[inline]
 pub(crate) fn accumulate<R: Real, const N: usize>(
     (table, width): (&[R], usize),
     x: &[R],

@@ -112,10 +112,11 @@ pub(super) fn evaluate_grid<R: Real>(
         Some(gi) => g.degrees(gi, x, mu, off),
         None => Ok(0),
     };
-    let sums = match active {
-        0..=8 => grid_sums::<R, 8>(inputs, table, degrees)?,
-        9..=16 => grid_sums::<R, 16>(inputs, table, degrees)?,
-        _ => grid_sums::<R, MAX_TOTAL_ACTIVE>(inputs, table, degrees)?,
+    // Two sizes only: each is a copy of the grid path in flash.
+    let sums = if active <= 8 {
+        grid_sums::<R, 8>(inputs, table, degrees)?
+    } else {
+        grid_sums::<R, MAX_TOTAL_ACTIVE>(inputs, table, degrees)?
     };
     match sums {
         GridSums::Sums(num, den) => {
