@@ -40,6 +40,8 @@ enum Command {
     Bench(commands::bench::Args),
     /// Export fuzzy maps as code for an embedded target (Rust static data or C99).
     Export(commands::export::Args),
+    /// Monte-Carlo robustness sweep: controllers over distributions of experiment keys.
+    Sweep(commands::sweep::Args),
 }
 
 fn main() -> ExitCode {
@@ -53,6 +55,7 @@ fn main() -> ExitCode {
         Command::Reproduce(a) => commands::reproduce::run(a),
         Command::Bench(a) => commands::bench::run(a),
         Command::Export(a) => commands::export::run(a),
+        Command::Sweep(a) => commands::sweep::run(a),
     };
     // What is still buffered must reach stdout too: a failed final flush is a failed write.
     let result = result.and_then(|code| Ok(stdio::flush_out().map(|()| code)?));

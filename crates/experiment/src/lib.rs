@@ -7,6 +7,7 @@ mod error;
 mod ids;
 mod load;
 mod maps;
+mod overrides;
 mod paper;
 mod raw;
 mod raw_mapping;
@@ -19,6 +20,7 @@ pub use ids::{
 };
 pub use load::{load, parse, ControllerGains, Experiment, PAPER_SOURCE, PAPER_TOML};
 pub use maps::{controller, maps_for};
+pub use overrides::{apply_overrides, known_keys, parse_with_overrides, Override, OverrideValue};
 pub use paper::{
     map_reference, paper_map_error, PaperMapErrors, PaperTracking, PAPER_MAP_ERRORS, PAPER_TRACKING,
 };

@@ -9,6 +9,7 @@ mod findings;
 mod html;
 mod markdown;
 mod plot;
+mod sweep;
 mod tables;
 mod text;
 
@@ -24,6 +25,7 @@ pub use embedded::{EmbeddedCore, EmbeddedLoad, EmbeddedLoadRow, EmbeddedRole};
 pub use error::{ReportError, Result};
 pub use figures::{figures, Figure};
 pub use html::escape;
+pub use sweep::{sweep_findings, sweep_html, SweepController, SweepData};
 pub use tables::Table;
 
 /// How the report is made and remade (stated at its top and under the results table).

@@ -7,4 +7,5 @@ pub(crate) mod export;
 pub(crate) mod reproduce;
 pub(crate) mod simulate;
 pub(crate) mod stability;
+pub(crate) mod sweep;
 pub(crate) mod train;
