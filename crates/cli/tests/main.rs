@@ -13,4 +13,5 @@ mod reproduce;
 mod simulate;
 mod stability;
 mod stdout;
+mod sweep;
 mod train;

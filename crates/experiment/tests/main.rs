@@ -5,4 +5,5 @@ mod issue_11_budgets;
 mod issue_11_ignored_settings;
 mod load;
 mod mapping_section;
+mod overrides;
 mod tables;

@@ -1,0 +1,160 @@
+//! `key=value` overrides (issue 12, `fuzzymap sweep --vary`): scalars, arrays, one element,
+//! unknown keys named with the table's known keys, values validated as usual.
+
+use fuzzymap_experiment::{
+    apply_overrides, known_keys, parse, parse_with_overrides, Override, OverrideValue, PAPER_TOML,
+};
+use fuzzymap_sim::{Plant, PlantScales};
+
+fn set(key: &str, value: OverrideValue) -> Override {
+    Override {
+        key: key.into(),
+        value,
+    }
+}
+
+fn plant_of(text: &str, o: &[Override]) -> Plant {
+    *parse_with_overrides(text, "t.toml", None, o)
+        .unwrap()
+        .sim
+        .plant()
+}
+
+#[test]
+fn a_scalar_key_takes_the_value() {
+    let exp = parse_with_overrides(
+        PAPER_TOML,
+        "paper",
+        None,
+        &[set("plant.mass_scale", OverrideValue::Float(1.2))],
+    )
+    .unwrap();
+    let base = parse(PAPER_TOML, "paper", None).unwrap();
+    let scaled = PlantScales {
+        mass: 1.2,
+        ..PlantScales::default()
+    }
+    .apply(&base.arm);
+    assert_eq!(exp.sim.plant().arm().params(), &scaled);
+    assert_eq!(exp.arm, base.arm, "the controllers' model is unchanged");
+}
+
+#[test]
+fn an_array_key_takes_a_scalar_in_every_element_or_one_element() {
+    let all = plant_of(
+        PAPER_TOML,
+        &[set("plant.coulomb_nm", OverrideValue::Float(1.5))],
+    );
+    assert_eq!(all.coulomb([1.0, 1.0]), [1.5, 1.5]);
+    let one = plant_of(
+        PAPER_TOML,
+        &[set("plant.coulomb_nm[1]", OverrideValue::Int(2))],
+    );
+    assert_eq!(one.coulomb([1.0, 1.0]), [0.0, 2.0]);
+    // Absent from the file: the schema's two-element form.
+    let absent = plant_of("", &[set("plant.coulomb_nm", OverrideValue::Float(0.5))]);
+    assert_eq!(absent.coulomb([-1.0, 1.0]), [-0.5, 0.5]);
+    let e = apply_overrides("", &[set("plant.coulomb_nm[0]", OverrideValue::Float(1.0))])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("plant.coulomb_nm[0]") && e.contains("array"),
+        "{e}"
+    );
+    let e = apply_overrides(
+        PAPER_TOML,
+        &[set("plant.coulomb_nm[2]", OverrideValue::Float(1.0))],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("length 2"), "{e}");
+}
+
+#[test]
+fn an_unknown_key_is_named_with_the_known_keys_of_its_table() {
+    let e = apply_overrides(
+        PAPER_TOML,
+        &[set("plant.mas_scale", OverrideValue::Float(1.0))],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("`plant.mas_scale`"), "{e}");
+    assert!(e.contains("mass_scale") && e.contains("noise_seed"), "{e}");
+    let e = apply_overrides(
+        PAPER_TOML,
+        &[set("plnt.mass_scale", OverrideValue::Float(1.0))],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("plnt") && e.contains("plant") && e.contains("arm"),
+        "{e}"
+    );
+    let e = apply_overrides(
+        PAPER_TOML,
+        &[set("controllers.mbt.kq", OverrideValue::Float(1.0))],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("kp") && e.contains("kd"), "{e}");
+    assert!(known_keys(&["plant"]).unwrap().contains(&"coulomb_nm"));
+    assert!(known_keys(&["trajectory"]).is_none());
+}
+
+#[test]
+fn values_are_validated_as_usual() {
+    let e = parse_with_overrides(
+        PAPER_TOML,
+        "paper",
+        None,
+        &[set("plant.mass_scale", OverrideValue::Float(-1.0))],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("mass_scale") && e.contains("-1"), "{e}");
+    let e = parse_with_overrides(
+        PAPER_TOML,
+        "paper",
+        None,
+        &[set(
+            "plant.coulomb_model",
+            OverrideValue::Text("cubic".into()),
+        )],
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("coulomb_model"), "{e}");
+    let seeded = parse_with_overrides(
+        PAPER_TOML,
+        "paper",
+        None,
+        &[set("plant.noise_seed", OverrideValue::Int(7))],
+    );
+    assert!(seeded.is_ok());
+    let gains = parse_with_overrides(
+        PAPER_TOML,
+        "paper",
+        None,
+        &[set("controllers.mbt.kp", OverrideValue::Float(150.0))],
+    )
+    .unwrap();
+    assert!((gains.gains.mbt.kp - 150.0).abs() < 1e-12);
+}
+
+#[test]
+fn a_later_override_wins_and_the_text_round_trips() {
+    let o = [
+        set("plant.inertia_scale", OverrideValue::Float(0.9)),
+        set("plant.inertia_scale", OverrideValue::Float(1.1)),
+    ];
+    let text = apply_overrides(PAPER_TOML, &o).unwrap();
+    let a = parse(&text, "t", None).unwrap();
+    let b = parse_with_overrides(PAPER_TOML, "t", None, &o[1..]).unwrap();
+    assert_eq!(a.sim, b.sim);
+    assert_eq!(
+        parse(&apply_overrides(PAPER_TOML, &[]).unwrap(), "t", None)
+            .unwrap()
+            .sim,
+        parse(PAPER_TOML, "t", None).unwrap().sim
+    );
+}
