@@ -92,6 +92,25 @@ impl<R: Real> Arm<R> {
         [p.l1 * c1 + p.l2 * c12, p.l1 * s1 + p.l2 * s12]
     }
 
+    /// Forward kinematics p, m, and the Jacobian J (Eq. 6), m/rad, from one pair of `sin_cos`:
+    /// the expressions of [`forward_kinematics`](Self::forward_kinematics) and
+    /// [`jacobian`](Self::jacobian), so the same bits, for half the transcendentals.
+    #[inline]
+    pub fn forward_kinematics_and_jacobian(&self, q: Vec2<R>) -> (Vec2<R>, Mat2<R>) {
+        let (s1, c1) = q[0].sin_cos();
+        let (s12, c12) = (q[0] + q[1]).sin_cos();
+        let p = &self.params;
+        (
+            [p.l1 * c1 + p.l2 * c12, p.l1 * s1 + p.l2 * s12],
+            Mat2::new(
+                -p.l1 * s1 - p.l2 * s12,
+                -p.l2 * s12,
+                p.l1 * c1 + p.l2 * c12,
+                p.l2 * c12,
+            ),
+        )
+    }
+
     /// Inverse kinematics on the chosen elbow branch: q, rad, with forward_kinematics(q) = p.
     ///
     /// # Errors
@@ -182,7 +201,13 @@ impl<R: Real> Arm<R> {
     /// The Coriolis and centrifugal matrix C(q, q̇) (Eq. 5), kg m²/s.
     #[inline]
     pub fn coriolis(&self, q: Vec2<R>, qd: Vec2<R>) -> Mat2<R> {
-        let hs = self.h * q[1].sin();
+        self.coriolis_from_sin(q[1].sin(), qd)
+    }
+
+    /// C (Eq. 5) from sin q2 (C depends on q2 and q̇ only).
+    #[inline]
+    fn coriolis_from_sin(&self, sin_q2: R, qd: Vec2<R>) -> Mat2<R> {
+        let hs = self.h * sin_q2;
         Mat2::new(-hs * qd[1], -hs * (qd[0] + qd[1]), hs * qd[0], R::ZERO)
     }
 
@@ -207,8 +232,10 @@ impl<R: Real> Arm<R> {
                 what: "joint torque",
             });
         }
-        let b = self.mass_matrix(q);
-        let cqd = self.coriolis(q, qd).mul_vec(qd);
+        // One `sin_cos` of q2 for B and C (the same bits as `cos` and `sin` apart).
+        let (s2, c2) = q[1].sin_cos();
+        let b = self.mass_matrix_from_cos(c2);
+        let cqd = self.coriolis_from_sin(s2, qd).mul_vec(qd);
         let rhs = [
             tau_joint[0] - cqd[0] - self.params.mu1 * qd[0],
             tau_joint[1] - cqd[1] - self.params.mu2 * qd[1],

@@ -95,7 +95,7 @@ pub trait Real:
 }
 
 macro_rules! impl_real {
-    ($t:ty, $sqrt:path, $sin:path, $cos:path, $atan2:path, $exp:path, $ln:path, $pow:path, $abs:path) => {
+    ($t:ty, $sqrt:path, $sin:path, $cos:path, $sincos:path, $atan2:path, $exp:path, $ln:path, $pow:path, $abs:path) => {
         impl Real for $t {
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
@@ -127,6 +127,13 @@ macro_rules! impl_real {
             #[inline]
             fn cos(self) -> Self {
                 $cos(self)
+            }
+            /// libm's `sincos`: the argument reduction and the kernels of `sin` and `cos`
+            /// (FreeBSD msun), done once, so the same bits as `(sin, cos)` for half the
+            /// reduction (the plant's RK4 stages call it 800,000 times per 20 s run).
+            #[inline]
+            fn sin_cos(self) -> (Self, Self) {
+                $sincos(self)
             }
             #[inline]
             fn atan2(self, x: Self) -> Self {
@@ -167,6 +174,7 @@ impl_real!(
     libm::sqrt,
     libm::sin,
     libm::cos,
+    libm::sincos,
     libm::atan2,
     libm::exp,
     libm::log,

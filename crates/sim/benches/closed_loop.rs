@@ -1,8 +1,10 @@
-//! A 20 s closed-loop run of PD+MBT on Eq. 19 (1 kHz, 10 RK4 substeps).
+//! A 20 s closed-loop run of PD+MBT on Eq. 19 (1 kHz, 10 RK4 substeps: 20,001 controller
+//! steps, 200,000 RK4 steps, no log), and one RK4 step of the paper's plant (compared with
+//! MuJoCo's `mj_step` by `crates/sim/scripts/mujoco_step_speed.py`).
 
-use criterion::{criterion_main, Criterion};
+use criterion::{black_box, criterion_main, Criterion};
 use fuzzymap_arm::{Arm, ArmParams};
-use fuzzymap_control::{Gains, PdMbt};
+use fuzzymap_control::{Gains, JointState, PdMbt};
 use fuzzymap_sim::{Eq19, Plant, SimConfig, Simulator};
 
 fn closed_loop(c: &mut Criterion) {
@@ -24,8 +26,33 @@ fn closed_loop(c: &mut Criterion) {
     g.finish();
 }
 
+/// One RK4 step (1e-4 s) under a constant torque from q0 = IK(p_d(0)), the state carried from
+/// step to step (as in a run).
+fn rk4_step(c: &mut Criterion) {
+    let plant = Plant::new(ArmParams::table1()).unwrap();
+    let start = JointState {
+        q: [-0.501598, 1.352261],
+        qd: [0.0, 0.0],
+    };
+    let mut g = c.benchmark_group("plant");
+    g.bench_function("rk4_step", |b| {
+        let mut s = start;
+        let mut n = 0_u32;
+        b.iter(|| {
+            n += 1;
+            if n == 100_000 {
+                (s, n) = (start, 0);
+            }
+            s = plant
+                .rk4_step(black_box(&s), black_box([2.0, 1.0]), 1e-4)
+                .unwrap();
+        })
+    });
+    g.finish();
+}
+
 mod group {
     #![allow(missing_docs)]
-    criterion::criterion_group!(benches, super::closed_loop);
+    criterion::criterion_group!(benches, super::closed_loop, super::rk4_step);
 }
 criterion_main!(group::benches);

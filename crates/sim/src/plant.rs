@@ -157,7 +157,14 @@ impl Plant {
     /// [`SimError::Arm`] when the state or torque is not finite.
     #[inline]
     pub fn acceleration(&self, q: Vec2<f64>, qd: Vec2<f64>, tau: Vec2<f64>) -> Result<Vec2<f64>> {
-        let tc = self.coulomb(qd);
+        // Performance (issue 12): with every Coulomb level zero, τ_c = 0 · s(q̇) = ±0 and
+        // τ − τ_c = τ, so the two tanh per stage are skipped (any friction level added to
+        // `coulomb` must be added to this test).
+        let tc = if self.coulomb_nm.iter().all(|&f| f == 0.0) {
+            [0.0; 2]
+        } else {
+            self.coulomb(qd)
+        };
         Ok(self
             .arm
             .forward_dynamics(q, qd, [tau[0] - tc[0], tau[1] - tc[1]])?)

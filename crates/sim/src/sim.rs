@@ -304,8 +304,9 @@ impl Simulator {
         }
         let arm = self.plant.arm();
         let reference = trajectory.reference(t);
-        let p = arm.forward_kinematics(state.q);
-        let p_dot = arm.task_velocity(state.q, state.qd);
+        // p and ṗ = J q̇ from one evaluation of the sines and cosines.
+        let (p, jacobian) = arm.forward_kinematics_and_jacobian(state.q);
+        let p_dot = jacobian.mul_vec(state.qd);
         let error_m = (reference.p[0] - p[0]).hypot(reference.p[1] - p[1]);
         if error_m.is_nan() || error_m > self.config.error_bound_m {
             return Err(SimError::ErrorBound {
