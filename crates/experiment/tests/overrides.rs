@@ -13,6 +13,13 @@ fn set(key: &str, value: OverrideValue) -> Override {
     }
 }
 
+fn close(a: [f64; 2], b: [f64; 2]) {
+    assert!(
+        (a[0] - b[0]).abs() < 1e-12 && (a[1] - b[1]).abs() < 1e-12,
+        "{a:?} != {b:?}"
+    );
+}
+
 fn plant_of(text: &str, o: &[Override]) -> Plant {
     *parse_with_overrides(text, "t.toml", None, o)
         .unwrap()
@@ -45,15 +52,15 @@ fn an_array_key_takes_a_scalar_in_every_element_or_one_element() {
         PAPER_TOML,
         &[set("plant.coulomb_nm", OverrideValue::Float(1.5))],
     );
-    assert_eq!(all.coulomb([1.0, 1.0]), [1.5, 1.5]);
+    close(all.coulomb([1.0, 1.0]), [1.5, 1.5]);
     let one = plant_of(
         PAPER_TOML,
         &[set("plant.coulomb_nm[1]", OverrideValue::Int(2))],
     );
-    assert_eq!(one.coulomb([1.0, 1.0]), [0.0, 2.0]);
+    close(one.coulomb([1.0, 1.0]), [0.0, 2.0]);
     // Absent from the file: the schema's two-element form.
     let absent = plant_of("", &[set("plant.coulomb_nm", OverrideValue::Float(0.5))]);
-    assert_eq!(absent.coulomb([-1.0, 1.0]), [-0.5, 0.5]);
+    close(absent.coulomb([-1.0, 1.0]), [-0.5, 0.5]);
     let e = apply_overrides("", &[set("plant.coulomb_nm[0]", OverrideValue::Float(1.0))])
         .unwrap_err()
         .to_string();

@@ -111,7 +111,7 @@ pub(crate) fn write_csv(rows: &[Row], keys: &[String], metrics: &[String]) -> Re
         rec.push(r.reason.clone());
         w.write_record(rec)?;
     }
-    Ok(w.into_inner().context("writing sweep.csv")?)
+    w.into_inner().context("writing sweep.csv")
 }
 
 /// Reads `sweep.csv` written with these keys and metrics.
