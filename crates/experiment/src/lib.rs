@@ -12,9 +12,10 @@ mod paper;
 mod raw;
 mod raw_mapping;
 mod settings;
+mod summary;
 mod tomlerr;
 
-pub use error::{ExperimentError, Result};
+pub use error::{ErrorLocation, ExperimentError, Result};
 pub use ids::{
     ControllerId, ControllerInfo, Element, Factor, SetupId, SetupInfo, CONTROLLERS, SETUPS,
 };
@@ -24,3 +25,4 @@ pub use overrides::{apply_overrides, known_keys, parse_with_overrides, Override,
 pub use paper::{
     map_reference, paper_map_error, PaperMapErrors, PaperTracking, PAPER_MAP_ERRORS, PAPER_TRACKING,
 };
+pub use summary::run_summary;

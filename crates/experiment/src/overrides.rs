@@ -266,14 +266,28 @@ fn set(root: &mut Table, o: &Override) -> Result<()> {
 /// # Ok::<(), fuzzymap_experiment::ExperimentError>(())
 /// ```
 pub fn apply_overrides(text: &str, overrides: &[Override]) -> Result<String> {
-    let mut root: Table = toml::from_str(text).map_err(|e| ExperimentError::Toml {
-        message: crate::tomlerr::describe(&e, text),
+    let mut root: Table = toml::from_str(text).map_err(|e| {
+        let (key, line, column) = match crate::tomlerr::locate(&e, text) {
+            Some((key, line, column)) => {
+                ((!key.is_empty()).then_some(key), Some(line), Some(column))
+            }
+            None => (None, None, None),
+        };
+        ExperimentError::Toml {
+            message: crate::tomlerr::describe(&e, text),
+            key,
+            line,
+            column,
+        }
     })?;
     for o in overrides {
         set(&mut root, o)?;
     }
     toml::to_string(&root).map_err(|e| ExperimentError::Toml {
         message: e.to_string(),
+        key: None,
+        line: None,
+        column: None,
     })
 }
 
