@@ -4,6 +4,7 @@
 pub mod bench;
 pub mod budget;
 mod error;
+mod ideal;
 mod ids;
 mod load;
 mod maps;

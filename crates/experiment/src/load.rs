@@ -133,7 +133,7 @@ pub fn parse(text: &str, source: &str, base: Option<&Path>) -> Result<Experiment
     validate(raw, source, base).map_err(in_file)
 }
 
-fn setting_error(e: SimError) -> ExperimentError {
+pub(crate) fn setting_error(e: SimError) -> ExperimentError {
     match e {
         SimError::InvalidSetting {
             key,
@@ -232,7 +232,7 @@ fn positive(key: &str, v: f64) -> Result<f64> {
     }
 }
 
-fn plant(arm: &ArmParams<f64>, raw: &RawPlant) -> Result<Plant> {
+pub(crate) fn plant(arm: &ArmParams<f64>, raw: &RawPlant) -> Result<Plant> {
     let scales = PlantScales {
         mass: positive("plant.mass_scale", raw.mass_scale.unwrap_or(1.0))?,
         inertia: positive("plant.inertia_scale", raw.inertia_scale.unwrap_or(1.0))?,
@@ -297,7 +297,7 @@ fn refuse_ignored(raw: &RawPlant) -> Result<()> {
     Ok(())
 }
 
-fn sensor(raw: &RawPlant) -> Result<SensorConfig> {
+pub(crate) fn sensor(raw: &RawPlant) -> Result<SensorConfig> {
     refuse_ignored(raw)?;
     let delay_samples = raw.delay_samples.unwrap_or(0);
     budget::check_delay(delay_samples)?;
