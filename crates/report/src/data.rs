@@ -61,6 +61,10 @@ pub struct ControllerRun {
     pub whole: WindowMetrics,
     /// Metrics without the 0.5 s after each jump of the desired trajectory.
     pub excl: WindowMetrics,
+    /// Metrics over the whole run of the same controller on the ideal plant (every `[plant]`
+    /// key at its default: the plant is the controllers' model), when the experiment's plant
+    /// is not the ideal one; the tracking section then shows both beside the paper's.
+    pub ideal: Option<WindowMetrics>,
 }
 
 /// The time series of one run, one sample per control period. All vectors have the length of

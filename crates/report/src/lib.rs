@@ -67,7 +67,11 @@ pub struct Report {
 /// ```
 pub fn render(data: &ReportData) -> Result<Report> {
     let figures = figures::figures(data)?;
-    let tracking = [tables::tracking(data), tables::torques(&data.controllers)];
+    let side_by_side = tables::side_by_side(data);
+    let tracking: Vec<Table> = core::iter::once(tables::tracking(data))
+        .chain(side_by_side.clone())
+        .chain(core::iter::once(tables::torques(&data.controllers)))
+        .collect();
     let maps: Vec<Table> = data
         .maps
         .iter()
@@ -101,6 +105,10 @@ pub fn render(data: &ReportData) -> Result<Report> {
     let markdown = markdown::render(&parts);
     let mut results_markdown = String::new();
     markdown::table(&mut results_markdown, &tables::results(&data.controllers));
+    if let Some(t) = &side_by_side {
+        results_markdown.push('\n');
+        markdown::table(&mut results_markdown, t);
+    }
     results_markdown.push_str(REGENERATE);
     results_markdown.push('\n');
     Ok(Report {

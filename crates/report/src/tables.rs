@@ -270,3 +270,68 @@ pub(crate) fn results(runs: &[ControllerRun]) -> Table {
             .collect(),
     }
 }
+
+/// Relative deviation of `sim` from the paper's `paper`, in percent, signed (`+12.3`); a dash
+/// when the paper gives no (positive) number.
+pub(crate) fn deviation_pct(sim: f64, paper: Option<f64>) -> String {
+    opt(
+        paper.filter(|&p| p > 0.0).map(|p| (sim - p) / p * 100.0),
+        |v| format!("{v:+.1}"),
+    )
+}
+
+/// §6.1 side by side, when the experiment's plant is not the ideal one: RMS and variance of
+/// the position error on this experiment's plant and on the ideal plant (every `[plant]` key
+/// at its default), each with its relative deviation from the paper's measurement. `None`
+/// when no run has an ideal-plant counterpart (the plant is the ideal one).
+pub(crate) fn side_by_side(data: &ReportData) -> Option<Table> {
+    if data.controllers.iter().all(|r| r.ideal.is_none()) {
+        return None;
+    }
+    let rows = data
+        .controllers
+        .iter()
+        .map(|r| {
+            let paper_rms = r.paper.as_ref().map(|p| p.rms_error_m);
+            let paper_var = r.paper.as_ref().map(|p| p.variance_m2);
+            let ideal = r.ideal.as_ref();
+            let ideal_rms = ideal.map(|m| m.rms_error_m);
+            let ideal_var = ideal.map(|m| m.variance_m2);
+            vec![
+                r.label.clone(),
+                mm(r.whole.rms_error_m),
+                deviation_pct(r.whole.rms_error_m, paper_rms),
+                opt(ideal_rms, mm),
+                ideal_rms.map_or_else(|| "—".to_owned(), |v| deviation_pct(v, paper_rms)),
+                opt(paper_rms, |v| format!("{:.2}", v * 1e3)),
+                micro(r.whole.variance_m2),
+                deviation_pct(r.whole.variance_m2, paper_var),
+                opt(ideal_var, micro),
+                ideal_var.map_or_else(|| "—".to_owned(), |v| deviation_pct(v, paper_var)),
+                opt(paper_var, |v| format!("{:.2}", v * 1e6)),
+            ]
+        })
+        .collect();
+    Some(Table {
+        id: "tab-tracking-ideal".into(),
+        caption: "§6.1 — This experiment's plant beside the ideal plant (every [plant] key at \
+                  its default: the plant is the controllers' model) and the paper's \
+                  measurements (reference data), whole run; Δ is the relative deviation from \
+                  the paper's number (%)."
+            .into(),
+        header: strings([
+            "controller",
+            "RMS e, this plant (mm)",
+            "Δ RMS (%)",
+            "RMS e, ideal plant (mm)",
+            "Δ RMS ideal (%)",
+            "paper RMS (mm)",
+            "var e, this plant (1e-6 m²)",
+            "Δ var (%)",
+            "var e, ideal plant (1e-6 m²)",
+            "Δ var ideal (%)",
+            "paper var (1e-6 m²)",
+        ]),
+        rows,
+    })
+}

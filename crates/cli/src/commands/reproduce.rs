@@ -46,17 +46,20 @@ const POSE_TIMES: [f64; 4] = [0.0, 3.5, 7.0, 12.0];
 /// Sampling of the desired path for Fig. 5 and the trajectory margins (s).
 const PATH_STEP_S: f64 = 0.01;
 
-/// Simulates every controller, each in its own thread (the runs are independent and
-/// deterministic), in report order.
+/// Simulates every controller on `sim` (the experiment's, or its ideal plant's), each in its
+/// own thread (the runs are independent and deterministic), in report order.
 ///
 /// # Errors
 /// The first controller that cannot be built or whose run fails.
-fn simulate_all(exp: &experiment::Experiment, maps: &MapSet) -> Result<Vec<Run>> {
+fn simulate_all(
+    exp: &experiment::Experiment,
+    sim: &fuzzymap_sim::Simulator,
+    maps: &MapSet,
+) -> Result<Vec<Run>> {
     let controllers = ControllerId::simulated()
         .map(|k| Ok((k, experiment::controller(exp, k, maps)?)))
         .collect::<Result<Vec<_>>>()?;
     let trajectory: &(dyn fuzzymap_sim::Trajectory + Sync) = &*exp.trajectory;
-    let sim = &exp.sim;
     std::thread::scope(|scope| {
         let handles: Vec<_> = controllers
             .into_iter()
@@ -98,6 +101,8 @@ struct Results<'a> {
     trained: &'a TrainedMaps,
     mapping: &'a MappingReport,
     runs: &'a [Run],
+    /// The same runs on the ideal plant, when the experiment's plant is not the ideal one.
+    ideal_runs: Option<&'a [Run]>,
     path: &'a [[f64; 2]],
     load: Option<fuzzymap_report::LoadTable>,
     embedded_load: Option<fuzzymap_report::EmbeddedLoad>,
@@ -124,7 +129,11 @@ fn report_data(r: Results<'_>) -> Result<ReportData> {
         ))
         .chain(r.setup.settings.iter().cloned())
         .collect(),
-        controllers: r.runs.iter().map(runs::controller_run).collect(),
+        controllers: r
+            .runs
+            .iter()
+            .map(|run| runs::controller_run(run, r.ideal_runs))
+            .collect(),
         maps: map_tables,
         stability: maps::stability_rows(r.mapping),
         exact_surfaces,
@@ -202,7 +211,12 @@ pub(crate) fn reproduce(
     let inputs: Vec<&Path> = paths.experiment.into_iter().chain(paths.embedded).collect();
     fuzzymap_output::check_distinct(&[paths.out], &inputs)?;
     let out_dir = fuzzymap_output::OutputDir::claim(paths.out, "reproduce")?;
-    let progress = Progress::new(5);
+    let ideal_sim = if setup.plant_is_ideal()? {
+        None
+    } else {
+        Some(setup.ideal_simulator()?)
+    };
+    let progress = Progress::new(if ideal_sim.is_some() { 6 } else { 5 });
     let arm = Arm::new(setup.arm)?;
 
     progress.step("training the fuzzy maps");
@@ -218,8 +232,20 @@ pub(crate) fn reproduce(
 
     let keys: Vec<&str> = ControllerId::simulated().map(ControllerId::key).collect();
     progress.step(&format!("simulating {}", keys.join(", ")));
-    let done = simulate_all(setup, &trained.maps)?;
+    let done = simulate_all(setup, &setup.sim, &trained.maps)?;
     progress.done();
+    let ideal_runs = match &ideal_sim {
+        Some(sim) => {
+            progress.step(&format!(
+                "simulating {} on the ideal plant",
+                keys.join(", ")
+            ));
+            let r = simulate_all(setup, sim, &trained.maps).context("the ideal plant")?;
+            progress.done();
+            Some(r)
+        }
+        None => None,
+    };
 
     progress.step("counting and timing one step of every controller");
     let mut notes = Vec::new();
@@ -234,6 +260,7 @@ pub(crate) fn reproduce(
         trained: &trained,
         mapping: &mapping,
         runs: &done,
+        ideal_runs: ideal_runs.as_deref(),
         path: &path,
         load,
         embedded_load,
@@ -245,6 +272,7 @@ pub(crate) fn reproduce(
         maps: &trained.maps,
         mapping: &mapping,
         runs: &done,
+        ideal_runs: ideal_runs.as_deref(),
         report: &report,
     };
     output::write_dir(out_dir, &out)?;

@@ -171,6 +171,7 @@ pub(crate) fn run(name: &str, role: ControllerRole, label: &str, gain: f64) -> C
         series: s,
         whole,
         excl,
+        ideal: None,
     }
 }
 

@@ -20,11 +20,14 @@ pub(super) struct Outputs<'a> {
     pub(super) maps: &'a MapSet,
     pub(super) mapping: &'a MappingReport,
     pub(super) runs: &'a [Run],
+    /// The same controllers on the ideal plant, when the experiment's plant is not ideal.
+    pub(super) ideal_runs: Option<&'a [Run]>,
     pub(super) report: &'a Report,
 }
 
 /// `summary.json`: `{"experiment", "controllers", "maps", "stability"}` (issue 5's schema;
-/// `maps` and `stability` as in `mapping.json`).
+/// `maps` and `stability` as in `mapping.json`), and `"ideal_plant": {"controllers"}` (same
+/// metrics, the runs on the ideal plant) when the experiment's plant is not the ideal one.
 pub(super) fn summary(o: &Outputs<'_>) -> Value {
     let mut experiment: Map<String, Value> = o
         .setup
@@ -33,22 +36,30 @@ pub(super) fn summary(o: &Outputs<'_>) -> Value {
         .map(|(k, v)| (k.clone(), Value::String(v.clone())))
         .collect();
     experiment.insert("source".into(), Value::String(o.setup.source.clone()));
-    let controllers: Map<String, Value> = o
-        .runs
-        .iter()
-        .map(|r| (r.name.to_owned(), super::runs::metrics_json(r)))
-        .collect();
+    let by_name = |runs: &[Run]| -> Map<String, Value> {
+        runs.iter()
+            .map(|r| (r.name.to_owned(), super::runs::metrics_json(r)))
+            .collect()
+    };
+    let controllers = by_name(o.runs);
     let mut maps = o.mapping.to_json();
     let stability = maps
         .as_object_mut()
         .and_then(|m| m.remove("stability"))
         .unwrap_or(Value::Null);
-    json!({
+    let mut summary = json!({
         "experiment": experiment,
         "controllers": controllers,
         "maps": maps,
         "stability": stability,
-    })
+    });
+    if let (Some(ideal), Some(s)) = (o.ideal_runs, summary.as_object_mut()) {
+        s.insert(
+            "ideal_plant".into(),
+            json!({ "controllers": by_name(ideal) }),
+        );
+    }
+    summary
 }
 
 /// Writes every output into the claimed directory `out` and commits it: the previous

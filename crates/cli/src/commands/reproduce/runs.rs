@@ -48,8 +48,9 @@ pub(super) fn simulate(
     })
 }
 
-/// The report's view of a run.
-pub(super) fn controller_run(run: &Run) -> ControllerRun {
+/// The report's view of a run; `ideal`: the same controllers on the ideal plant, if run (the
+/// one of `run`'s controller gives [`ControllerRun::ideal`]).
+pub(super) fn controller_run(run: &Run, ideal: Option<&[Run]>) -> ControllerRun {
     let mut s = TimeSeries::default();
     for k in &run.recording.samples {
         s.t.push(k.t);
@@ -72,6 +73,9 @@ pub(super) fn controller_run(run: &Run) -> ControllerRun {
         series: s,
         whole: run.output.metrics.whole,
         excl: run.output.metrics.excl,
+        ideal: ideal
+            .and_then(|runs| runs.iter().find(|r| r.id == run.id))
+            .map(|r| r.output.metrics.whole),
     }
 }
 
