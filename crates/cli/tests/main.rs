@@ -6,6 +6,7 @@ mod common;
 mod eval;
 mod export;
 mod hostile;
+mod ideal_plant;
 mod messages;
 mod outputs;
 mod report_text;

@@ -247,7 +247,9 @@ fn plant_vs_ideal(data: &ReportData) -> Option<String> {
         "this plant is not closer to the paper's robot than the ideal one"
     };
     Some(format!(
-        "With this experiment's plant every RMS error is within {:.1} % of the paper's,          against {:.1} % on the ideal plant (the largest relative deviation over the {n}          controllers the paper measured; whole run): {verdict}.",
+        "With this experiment's plant every RMS error is within {:.1} % of the paper's, \
+         against {:.1} % on the ideal plant (the largest relative deviation over the {n} \
+         controllers the paper measured; whole run): {verdict}.",
         plant * 100.0,
         ideal * 100.0
     ))

@@ -1,4 +1,5 @@
 //! Integration tests of fuzzymap-report (one binary).
 
 mod report;
+mod side_by_side;
 mod synthetic;
