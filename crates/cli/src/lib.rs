@@ -1,31 +1,89 @@
-//! The orchestration behind `fuzzymap train` and `fuzzymap reproduce`, as a library (the
-//! Python binding's `train_maps` and `reproduce` call it): one code path for the command and
-//! for the library, so their files and numbers are the same.
-//!
-//! The binary (`main.rs`) keeps its own module tree; this library compiles the modules of the
-//! two commands it exposes, and the output helpers they use.
+//! The `fuzzymap` command as a library: [`main`] is the whole command line (the binary's
+//! `main.rs` calls it), and [`reproduce`] and [`train`] are the orchestration behind
+//! `fuzzymap reproduce` and `fuzzymap train` (the Python binding's `reproduce` and `train_maps`
+//! call them): one code path for the command and for the library, so their files and numbers
+//! are the same.
 
 #![forbid(unsafe_code)]
-// As in main.rs: every write to stdout/stderr goes through `stdio`.
+// Every write to stdout/stderr goes through `stdio` (a closed or full stdout is an error or a
+// quiet end, never a panic): the printing macros of std are refused.
 #![deny(clippy::print_stdout, clippy::print_stderr)]
 
 use std::path::Path;
+use std::process::ExitCode;
 
 use anyhow::Result;
+use clap::{Parser, Subcommand};
 use fuzzymap_experiment::Experiment;
 use fuzzymap_mapping::{MapSet, TrainingSummary};
 
-// The command modules, shared with the binary (which also calls their `Args` and `run`).
-#[allow(dead_code)]
-mod commands {
-    pub(crate) mod reproduce;
-    pub(crate) mod train;
-}
-// Shared with the binary, which uses the rest of them (exit codes, `bench --json`).
-#[allow(dead_code)]
+mod commands;
 mod embedded;
-#[allow(dead_code)]
 mod stdio;
+
+/// fuzzymap: fuzzy mapping of dynamic functions to control robot manipulators in the
+/// operational space.
+#[derive(Debug, Parser)]
+#[command(name = "fuzzymap", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Evaluate a MATLAB .fis Sugeno system on rows of inputs (like MATLAB's evalfis).
+    Eval(commands::eval::Args),
+    /// Train a Sugeno system with ANFIS hybrid learning (like MATLAB's anfis).
+    Anfis(commands::anfis::Args),
+    /// Train the paper's fuzzy maps of J^T and B J^-1 and report their errors and margins.
+    Train(commands::train::Args),
+    /// Recompute the section-4 stability margins of a directory of maps.
+    Stability(commands::stability::Args),
+    /// Simulate one controller on the paper's trajectory.
+    Simulate(commands::simulate::Args),
+    /// Reproduce the paper's section 6: maps, stability, all controllers, report.
+    Reproduce(commands::reproduce::Args),
+    /// Measure the computational load of every controller step.
+    Bench(commands::bench::Args),
+    /// Fit the plant's friction so the simulated section-6 metrics match the paper's.
+    Calibrate(commands::calibrate::Args),
+    /// Export fuzzy maps as code for an embedded target (Rust static data or C99).
+    Export(commands::export::Args),
+    /// Monte-Carlo robustness sweep: controllers over distributions of experiment keys.
+    Sweep(commands::sweep::Args),
+}
+
+/// Runs the `fuzzymap` command line: parses the arguments, calls the subcommand and maps its
+/// result to the exit code (0, or 1/2 with the error on stderr; a closed stdout is a quiet
+/// end). `main.rs` is this one call.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Eval(a) => commands::eval::run(a),
+        Command::Anfis(a) => commands::anfis::run(a),
+        Command::Train(a) => commands::train::run(a),
+        Command::Stability(a) => commands::stability::run(a),
+        Command::Simulate(a) => commands::simulate::run(a),
+        Command::Reproduce(a) => commands::reproduce::run(a),
+        Command::Bench(a) => commands::bench::run(a),
+        Command::Export(a) => commands::export::run(a),
+        Command::Calibrate(a) => commands::calibrate::run(a),
+        Command::Sweep(a) => commands::sweep::run(a),
+    };
+    // What is still buffered must reach stdout too: a failed final flush is a failed write.
+    let result = result.and_then(|code| Ok(stdio::flush_out().map(|()| code)?));
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            let (code, message) = stdio::exit_for(&e);
+            if let Some(m) = message {
+                stdio::errln!("error: {m}");
+            }
+            code
+        }
+    }
+}
 
 /// Reproduces the paper's section 6 with `experiment` into the directory `out`, as
 /// `fuzzymap reproduce --out OUT [--experiment FILE] [--embedded JSON]` does: trains the

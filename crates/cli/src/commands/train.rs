@@ -104,11 +104,9 @@ fn write_json(out: &mut OutputDir, rel: &str, value: &serde_json::Value) -> anyh
 pub(crate) struct Trained {
     /// The trained maps and one summary per map.
     pub(crate) trained: fuzzymap_mapping::TrainedMaps,
-    /// `mapping.json`: errors and margins (read by the library, lib.rs; written by the binary).
-    #[allow(dead_code)]
+    /// `mapping.json`: errors and margins (returned by [`crate::train`]).
     pub(crate) mapping: serde_json::Value,
     /// `mapping_details.json`, with the training summaries under `training` (as `mapping`).
-    #[allow(dead_code)]
     pub(crate) details: serde_json::Value,
     /// Whether every section-4 precondition holds.
     pub(crate) holds: bool,
