@@ -7,6 +7,7 @@ mod error;
 mod figures;
 mod findings;
 mod html;
+mod ideal;
 mod markdown;
 mod plot;
 mod sweep;
