@@ -44,11 +44,12 @@ pub struct SweepData {
     pub controllers: Vec<SweepController>,
 }
 
-/// Display unit and factor of a metric key from its SI suffix (`_m` → mm).
+/// Display unit and factor of a metric key from its SI suffix (`_m` → mm, `_m2` → 10⁻⁶ m²,
+/// as the report's tracking table).
 pub(crate) fn unit(metric: &str) -> (&'static str, f64) {
     let base = metric.split('[').next().unwrap_or(metric);
     if base.ends_with("_m2") {
-        ("m²", 1.0)
+        ("1e-6 m²", 1e6)
     } else if base.ends_with("_m") {
         ("mm", 1e3)
     } else if base.ends_with("_nm") {
@@ -105,11 +106,7 @@ fn correlation(x: &[f64], y: &[f64]) -> Option<f64> {
 
 fn fmt_value(metric: &str, v: f64) -> String {
     let (u, f) = unit(metric);
-    if u == "m²" {
-        format!("{:.3e} {u}", v * f)
-    } else {
-        format!("{:.4} {u}", v * f).trim_end().to_owned()
-    }
+    format!("{:.4} {u}", v * f).trim_end().to_owned()
 }
 
 /// Findings on the first main metric, stated from the data: lowest mean, least degradation
@@ -200,7 +197,7 @@ pub fn sweep_findings(data: &SweepData) -> Vec<String> {
             .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
         if let Some((k, r)) = best {
             out.push(format!(
-                "{}: {metric} follows `{k}` most (Pearson r = {r:.2}).",
+                "{}: {metric} follows {k} most (Pearson r = {r:.2}).",
                 c.label
             ));
         }
@@ -228,13 +225,7 @@ fn stats_table(out: &mut String, data: &SweepData, m: usize) {
         } else {
             0.0
         };
-        let cell = |x: f64| {
-            if u == "m²" {
-                format!("{:.3e}", x * f)
-            } else {
-                format!("{:.4}", x * f)
-            }
-        };
+        let cell = |x: f64| format!("{:.4}", x * f);
         let nominal = c
             .nominal
             .get(m)
