@@ -125,7 +125,7 @@ pub(crate) fn train_maps<'py>(
         let elements = PyDict::new_bound(py);
         for m in &setup.maps {
             let fis = PyFis::build(py, m.fis().clone())?;
-            elements.set_item(&m.name, Py::new(py, fis)?)?;
+            elements.set_item(m.element.name(), Py::new(py, fis)?)?;
         }
         maps.set_item(&setup.name, elements)?;
     }
