@@ -127,26 +127,11 @@ fn located(py: Python<'_>, message: String, e: Option<&RsExperimentError>) -> Py
     }
 }
 
-/// The text of an error and its causes, each cause once (as the command prints it).
-fn chain_text(e: &anyhow::Error) -> String {
-    let mut text = String::new();
-    for cause in e.chain() {
-        let c = cause.to_string();
-        if text.is_empty() {
-            text = c;
-        } else if !text.contains(&c) {
-            text.push_str(": ");
-            text.push_str(&c);
-        }
-    }
-    text
-}
-
 /// The Python exception of a failed `train`/`reproduce`/`simulate`: `OSError` for a file or
 /// an output directory (with errno when the system gave one), `FisError` for a bad map,
 /// else `fuzzymap.ExperimentError` (located when the cause is an experiment error).
 pub(crate) fn run_error(py: Python<'_>, e: &anyhow::Error) -> PyErr {
-    let message = chain_text(e);
+    let message = fuzzymap::error_text(e);
     for cause in e.chain() {
         if let Some(x) = cause.downcast_ref::<RsExperimentError>() {
             if let Some(m) = mapping_io(x) {

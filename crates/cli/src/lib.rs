@@ -21,6 +21,8 @@ mod commands;
 mod embedded;
 mod stdio;
 
+pub use stdio::error_text;
+
 /// fuzzymap: fuzzy mapping of dynamic functions to control robot manipulators in the
 /// operational space.
 #[derive(Debug, Parser)]

@@ -67,7 +67,7 @@ pub(crate) fn exit_for(e: &anyhow::Error) -> (ExitCode, Option<String>) {
 /// The text of an error and its causes, `outer: inner: innermost`, each cause once: many error
 /// types already print their source inside their own message (`{path}: {source}`), so a cause
 /// whose text the message so far already ends with is not repeated.
-pub(crate) fn error_text(e: &anyhow::Error) -> String {
+pub fn error_text(e: &anyhow::Error) -> String {
     let mut text = String::new();
     for cause in e.chain() {
         let c = cause.to_string();
