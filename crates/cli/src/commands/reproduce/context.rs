@@ -132,9 +132,27 @@ fn model_differences(model: &ArmParams<f64>, sim: &Simulator) -> Vec<String> {
             p.rotor, model.rotor
         ));
     }
-    let c = sim.plant().coulomb([1e9, 1e9]);
+    let f = sim.plant().friction();
+    let c = f.coulomb_nm;
     if c[0] > 0.0 || c[1] > 0.0 {
-        out.push(format!("Coulomb friction {} / {} N m", c[0], c[1]));
+        out.push(format!(
+            "Coulomb friction {} / {} N m",
+            short(c[0]),
+            short(c[1])
+        ));
+    }
+    if f.has_stribeck() {
+        let (s, v) = (f.static_nm, f.stribeck_velocity_rad_s);
+        out.push(format!(
+            "static friction {} / {} N m (Stribeck velocity {} / {} rad/s)",
+            short(s[0]),
+            short(s[1]),
+            short(v[0]),
+            short(v[1])
+        ));
+    }
+    if let Some(t) = sim.plant().actuator().time_constant_s() {
+        out.push(format!("an actuator lag of {} s", short(t)));
     }
     out
 }
