@@ -99,7 +99,10 @@ fn short_run_writes_every_output_in_order() {
     for c in CONTROLLERS {
         let log = std::fs::read_to_string(out.join(c).join("log.csv")).unwrap();
         let mut lines = log.lines();
-        assert_eq!(lines.next(), Some("t,q1,q2,qd1,qd2,tau1,tau2,x,y,xd,yd,e"));
+        assert_eq!(
+            lines.next(),
+            Some("t,q1,q2,qd1,qd2,tau1,tau2,x,y,xd,yd,e,ref_x,ref_y,ref_xd,ref_yd,ref_xdd,ref_ydd")
+        );
         assert_eq!(lines.count(), 3001, "{c}: one row per ms over 3 s");
     }
 

@@ -60,10 +60,13 @@ fn pd_writes_log_and_summary_and_mbt_tracks_better() {
     ok(&simulate(&dir, SHORT, "pd", &[]));
     let log = std::fs::read_to_string(dir.join("out/log.csv")).unwrap();
     let lines: Vec<&str> = log.lines().collect();
-    assert_eq!(lines[0], "t,q1,q2,qd1,qd2,tau1,tau2,x,y,xd,yd,e");
+    assert_eq!(
+        lines[0],
+        "t,q1,q2,qd1,qd2,tau1,tau2,x,y,xd,yd,e,ref_x,ref_y,ref_xd,ref_yd,ref_xdd,ref_ydd"
+    );
     assert_eq!(lines.len(), 1 + 2001);
     let last: Vec<f64> = lines[2001].split(',').map(|v| v.parse().unwrap()).collect();
-    assert_eq!(last.len(), 12);
+    assert_eq!(last.len(), 18);
     assert!((last[0] - 2.0).abs() < 1e-12);
     let s = summary(&dir);
     assert_eq!(s["controller"], "pd");

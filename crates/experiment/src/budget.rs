@@ -33,8 +33,8 @@ pub const MAX_EVAL_POINTS: usize = 1_000_000;
 pub const MAX_CONSEQUENT_PARAMS: usize = 4096;
 
 /// Bytes kept per control sample and simulated controller by `reproduce`: the recorded
-/// [`Sample`] and its `log.csv` row (about 12 numbers of ~20 characters).
-const BYTES_PER_SAMPLE: f64 = (core::mem::size_of::<Sample>() + 240) as f64;
+/// [`Sample`] and its `log.csv` row (18 numbers of ~20 characters).
+const BYTES_PER_SAMPLE: f64 = (core::mem::size_of::<Sample>() + 360) as f64;
 
 fn over(key: &str, estimate: String, limit: String) -> ExperimentError {
     ExperimentError::Budget {

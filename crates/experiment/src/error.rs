@@ -87,6 +87,9 @@ pub enum ExperimentError {
     /// A fuzzy system.
     #[error("{0}")]
     Fis(#[from] FisError),
+    /// A URDF arm (reading or cutting the chain).
+    #[error("{0}")]
+    Chain(#[from] fuzzymap_chain::ChainError),
 }
 
 /// Where an [`ExperimentError`] is ([`ExperimentError::location`]); `None` where unknown.

@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod budget;
+pub mod chain;
 mod error;
 mod ideal;
 mod ids;

@@ -9,6 +9,7 @@ mod plant;
 mod rng;
 mod sensor;
 mod sim;
+mod task;
 mod trajectory;
 mod waypoints;
 
@@ -20,5 +21,6 @@ pub use plant::{Plant, PlantScales};
 pub use rng::NormalRng;
 pub use sensor::{Noise, SensorConfig, VelocitySource};
 pub use sim::{InitialState, RunOutput, SimConfig, Simulator};
+pub use task::{TaskCircle, TaskLine, TaskPoint, TaskTrajectory, TaskWaypoints};
 pub use trajectory::{check_trajectory, Circle, Eq19, Line, Trajectory, TrajectoryKind};
 pub use waypoints::Waypoints;

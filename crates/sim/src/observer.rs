@@ -34,7 +34,8 @@ pub struct Sample {
 
 impl Sample {
     /// The row of [`LOG_COLUMNS`]: `t,q1,q2,qd1,qd2,tau1,tau2,x,y,xd,yd,e` (s, rad, rad/s,
-    /// N m applied, m, m/s, m), as [`CsvLog`] writes it.
+    /// N m applied, m, m/s, m), then the reference `ref_x,ref_y,ref_xd,ref_yd,ref_xdd,ref_ydd`
+    /// (p_d m, ṗ_d m/s, p̈_d m/s²), as [`CsvLog`] writes it.
     pub fn log_row(&self) -> [f64; LOG_COLUMNS.len()] {
         [
             self.t,
@@ -49,6 +50,12 @@ impl Sample {
             self.p_dot[0],
             self.p_dot[1],
             self.error_m,
+            self.reference.p[0],
+            self.reference.p[1],
+            self.reference.v[0],
+            self.reference.v[1],
+            self.reference.a[0],
+            self.reference.a[1],
         ]
     }
 }
@@ -95,15 +102,17 @@ impl Observer for Recording {
 }
 
 /// The columns of [`CsvLog`].
-pub const LOG_COLUMNS: [&str; 12] = [
-    "t", "q1", "q2", "qd1", "qd2", "tau1", "tau2", "x", "y", "xd", "yd", "e",
+pub const LOG_COLUMNS: [&str; 18] = [
+    "t", "q1", "q2", "qd1", "qd2", "tau1", "tau2", "x", "y", "xd", "yd", "e", "ref_x", "ref_y",
+    "ref_xd", "ref_yd", "ref_xdd", "ref_ydd",
 ];
 
 /// Writes one CSV row per sample: `t,q1,q2,qd1,qd2,tau1,tau2,x,y,xd,yd,e` — t in s, the true
 /// joint state (rad, rad/s) at t before the torque is applied, the applied torque (N m) held
 /// over [t, t + Ts), the true tip position (m) and velocity ṗ = J q̇ (m/s; `xd`, `yd` are
-/// time derivatives, not desired values), and e = ‖p_d − p‖ (m). Numbers are printed in the
-/// shortest form that reads back to the same f64.
+/// time derivatives, not desired values), and e = ‖p_d − p‖ (m) — then the reference at t:
+/// `ref_x,ref_y` = p_d (m), `ref_xd,ref_yd` = ṗ_d (m/s), `ref_xdd,ref_ydd` = p̈_d (m/s²)
+/// (issue 14 item 5). Numbers are printed in the shortest form that reads back to the same f64.
 #[derive(Debug)]
 pub struct CsvLog<W: Write> {
     writer: csv::Writer<W>,

@@ -146,7 +146,7 @@ impl Waypoints {
 
 /// Second derivatives M of the clamped cubic spline (zero end slopes), by the Thomas algorithm
 /// on the (diagonally dominant) tridiagonal system.
-fn clamped_second_derivatives(t: &[f64], y: &[f64]) -> Vec<f64> {
+pub(crate) fn clamped_second_derivatives(t: &[f64], y: &[f64]) -> Vec<f64> {
     let n = t.len();
     let h: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
     let slope: Vec<f64> = (0..n - 1).map(|i| (y[i + 1] - y[i]) / h[i]).collect();

@@ -4,4 +4,5 @@ mod closed_loop;
 mod friction;
 mod mujoco;
 mod non_idealities;
+mod task_trajectories;
 mod trajectories;
