@@ -35,6 +35,8 @@ pub struct Arm<R> {
     b12: R,
     /// B22, kg m².
     b22: R,
+    /// The singularity threshold on |det J|, m²: [`SINGULARITY_TOLERANCE`] · l1 l2.
+    det_tol: R,
 }
 
 impl<R: Real> Arm<R> {
@@ -70,7 +72,14 @@ impl<R: Real> Arm<R> {
             b11: a1 + extra11,
             b12: a2 + extra12,
             b22: a2 + p.j2 * p.kr * p.kr,
+            det_tol: R::from_f64(SINGULARITY_TOLERANCE) * p.l1 * p.l2,
         })
+    }
+
+    /// The singularity threshold on |det J|, m²: [`SINGULARITY_TOLERANCE`] · l1 l2 (computed
+    /// once, by [`Arm::new`]; the same bits as [`invert_jacobian`]'s threshold).
+    pub fn singularity_tolerance(&self) -> R {
+        self.det_tol
     }
 
     /// The parameters.

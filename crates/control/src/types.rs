@@ -1,39 +1,60 @@
 //! The controller interface: measured state, task-space reference, gains, the trait.
 
-use fuzzymap_arm::Vec2;
 use fuzzymap_real::Real;
 
 use crate::error::{ControlError, Result};
 
-/// The measured joint state at a sample instant.
+/// The measured joint state at a sample instant, for `N` joints (default 2: the SCARA).
 ///
 /// | Field | Unit | Meaning |
 /// |---|---|---|
-/// | `q` | rad | joint angles (q1, q2) |
-/// | `qd` | rad/s | joint velocities (q̇1, q̇2) |
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct JointState<R> {
+/// | `q` | rad (m for a prismatic joint) | joint positions (q1, …, qN) |
+/// | `qd` | rad/s (m/s) | joint velocities (q̇1, …, q̇N) |
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointState<R, const N: usize = 2> {
     /// Joint angles q, rad.
-    pub q: Vec2<R>,
+    pub q: [R; N],
     /// Joint velocities q̇, rad/s.
-    pub qd: Vec2<R>,
+    pub qd: [R; N],
 }
 
-/// The desired operational-space trajectory at a sample instant (paper Eq. 19 gives one).
+impl<R: Real, const N: usize> Default for JointState<R, N> {
+    /// At rest at q = 0.
+    fn default() -> Self {
+        JointState {
+            q: [R::ZERO; N],
+            qd: [R::ZERO; N],
+        }
+    }
+}
+
+/// The desired operational-space trajectory at a sample instant (paper Eq. 19 gives one), for
+/// an `M`-dimensional task (default 2: the SCARA's (x, y)).
 ///
 /// | Field | Unit | Meaning |
 /// |---|---|---|
-/// | `p` | m | desired end-effector position p_d |
-/// | `v` | m/s | desired velocity ṗ_d |
-/// | `a` | m/s² | desired acceleration p̈_d |
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct TaskReference<R> {
+/// | `p` | m (rad for an angle) | desired task coordinates p_d |
+/// | `v` | m/s (rad/s) | desired velocity ṗ_d |
+/// | `a` | m/s² (rad/s²) | desired acceleration p̈_d |
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TaskReference<R, const M: usize = 2> {
     /// p_d, m.
-    pub p: Vec2<R>,
+    pub p: [R; M],
     /// ṗ_d, m/s.
-    pub v: Vec2<R>,
+    pub v: [R; M],
     /// p̈_d, m/s².
-    pub a: Vec2<R>,
+    pub a: [R; M],
+}
+
+impl<R: Real, const M: usize> Default for TaskReference<R, M> {
+    /// At rest at p = 0.
+    fn default() -> Self {
+        TaskReference {
+            p: [R::ZERO; M],
+            v: [R::ZERO; M],
+            a: [R::ZERO; M],
+        }
+    }
 }
 
 /// The two gains of every controller here (paper Table 2).
@@ -87,10 +108,11 @@ impl<R: Real> Gains<R> {
     }
 }
 
-/// A joint-torque controller sampled at discrete instants.
+/// A joint-torque controller sampled at discrete instants, for `N` joints and an
+/// `M`-dimensional task (defaults 2 and 2: the SCARA, so `Controller<R>` is the paper's).
 ///
 /// Implementations allocate nothing and hold any state they need themselves (`&mut self`).
-pub trait Controller<R: Real> {
+pub trait Controller<R: Real, const N: usize = 2, const M: usize = 2> {
     /// Joint torques τ, N m, for this sample.
     ///
     /// `t` is the sample time, s; `state` the measured joint state; `reference` the desired
@@ -103,44 +125,46 @@ pub trait Controller<R: Real> {
     fn torque(
         &mut self,
         t: R,
-        state: &JointState<R>,
-        reference: &TaskReference<R>,
-    ) -> Result<Vec2<R>>;
+        state: &JointState<R, N>,
+        reference: &TaskReference<R, M>,
+    ) -> Result<[R; N]>;
 }
 
-impl<R: Real, C: Controller<R> + ?Sized> Controller<R> for &mut C {
+impl<R: Real, const N: usize, const M: usize, C: Controller<R, N, M> + ?Sized> Controller<R, N, M>
+    for &mut C
+{
     #[inline]
     fn torque(
         &mut self,
         t: R,
-        state: &JointState<R>,
-        reference: &TaskReference<R>,
-    ) -> Result<Vec2<R>> {
+        state: &JointState<R, N>,
+        reference: &TaskReference<R, M>,
+    ) -> Result<[R; N]> {
         (**self).torque(t, state, reference)
     }
 }
 
 #[inline]
-fn finite2<R: Real>(v: &Vec2<R>) -> bool {
-    v[0].is_finite() && v[1].is_finite()
+fn finite<R: Real, const N: usize>(v: &[R; N]) -> bool {
+    v.iter().all(|x| x.is_finite())
 }
 
 /// Rejects a non-finite time, measurement or reference.
 #[inline]
-pub(crate) fn check_inputs<R: Real>(
+pub(crate) fn check_inputs<R: Real, const N: usize, const M: usize>(
     t: R,
-    state: &JointState<R>,
-    reference: &TaskReference<R>,
+    state: &JointState<R, N>,
+    reference: &TaskReference<R, M>,
 ) -> Result<()> {
     if !t.is_finite() {
         return Err(ControlError::NonFinite { what: "time" });
     }
-    if !(finite2(&state.q) && finite2(&state.qd)) {
+    if !(finite(&state.q) && finite(&state.qd)) {
         return Err(ControlError::NonFinite {
             what: "joint state",
         });
     }
-    if !(finite2(&reference.p) && finite2(&reference.v) && finite2(&reference.a)) {
+    if !(finite(&reference.p) && finite(&reference.v) && finite(&reference.a)) {
         return Err(ControlError::NonFinite { what: "reference" });
     }
     Ok(())
@@ -148,8 +172,8 @@ pub(crate) fn check_inputs<R: Real>(
 
 /// Passes a finite torque through; a non-finite one (overflow in a map, …) is an error.
 #[inline]
-pub(crate) fn check_torque<R: Real>(tau: Vec2<R>) -> Result<Vec2<R>> {
-    if finite2(&tau) {
+pub(crate) fn check_torque<R: Real, const N: usize>(tau: [R; N]) -> Result<[R; N]> {
+    if finite(&tau) {
         Ok(tau)
     } else {
         Err(ControlError::NonFinite { what: "torque" })
@@ -158,34 +182,31 @@ pub(crate) fn check_torque<R: Real>(tau: Vec2<R>) -> Result<Vec2<R>> {
 
 /// The tracking errors p̃ = p_d − p, m, and p̃̇ = ṗ_d − ṗ, m/s.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct TrackingError<R> {
+pub(crate) struct TrackingError<R, const M: usize = 2> {
     /// p̃, m.
-    pub(crate) p: Vec2<R>,
+    pub(crate) p: [R; M],
     /// p̃̇, m/s.
-    pub(crate) v: Vec2<R>,
+    pub(crate) v: [R; M],
 }
 
-impl<R: Real> TrackingError<R> {
+impl<R: Real, const M: usize> TrackingError<R, M> {
     #[inline]
-    pub(crate) fn new(reference: &TaskReference<R>, p: Vec2<R>, pd: Vec2<R>) -> Self {
+    pub(crate) fn new(reference: &TaskReference<R, M>, p: [R; M], pd: [R; M]) -> Self {
         TrackingError {
-            p: [reference.p[0] - p[0], reference.p[1] - p[1]],
-            v: [reference.v[0] - pd[0], reference.v[1] - pd[1]],
+            p: core::array::from_fn(|i| reference.p[i] - p[i]),
+            v: core::array::from_fn(|i| reference.v[i] - pd[i]),
         }
     }
 
     /// σ = p̃̇ + kp p̃, m/s (the filtered tracking error of Eq. 9).
     #[inline]
-    pub(crate) fn sigma(&self, kp: R) -> Vec2<R> {
-        [self.v[0] + kp * self.p[0], self.v[1] + kp * self.p[1]]
+    pub(crate) fn sigma(&self, kp: R) -> [R; M] {
+        core::array::from_fn(|i| self.v[i] + kp * self.p[i])
     }
 
     /// p̈_r = p̈_d + kp p̃̇, m/s² (the derivative of ṗ_r = ṗ_d + kp p̃).
     #[inline]
-    pub(crate) fn accel_ref(&self, reference: &TaskReference<R>, kp: R) -> Vec2<R> {
-        [
-            reference.a[0] + kp * self.v[0],
-            reference.a[1] + kp * self.v[1],
-        ]
+    pub(crate) fn accel_ref(&self, reference: &TaskReference<R, M>, kp: R) -> [R; M] {
+        core::array::from_fn(|i| reference.a[i] + kp * self.v[i])
     }
 }

@@ -1,0 +1,16 @@
+#![doc = include_str!("../README.md")]
+#![forbid(unsafe_code)]
+#![no_std]
+
+#[cfg(feature = "std")]
+extern crate std;
+
+mod arm;
+mod error;
+mod linalg;
+mod manipulator;
+
+pub use arm::ArmPosture;
+pub use error::{ManipulatorError, Result};
+pub use linalg::{add, mat_t_vec, mat_vec, scale, sub};
+pub use manipulator::{Manipulator, JOINT_LABELS};

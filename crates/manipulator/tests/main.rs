@@ -1,0 +1,3 @@
+//! Integration tests of fuzzymap-manipulator (one binary, one module per topic).
+
+mod arm;
