@@ -25,7 +25,7 @@ impl<R: Real, const N: usize> Chain<R, N> {
     }
 
     /// RNEA given the link placements at q.
-    fn rnea_at(
+    pub(crate) fn rnea_at(
         &self,
         placements: &[Placement<R>; N],
         qd: &[R; N],
@@ -162,7 +162,7 @@ impl<R: Real, const N: usize> Chain<R, N> {
     }
 
     /// CRBA given the link placements at q.
-    fn mass_matrix_at(&self, placements: &[Placement<R>; N]) -> [[R; N]; N] {
+    pub(crate) fn mass_matrix_at(&self, placements: &[Placement<R>; N]) -> [[R; N]; N] {
         let mut composite = [self.links[0].inertia; N];
         for (c, link) in composite.iter_mut().zip(&self.links) {
             *c = link.inertia;

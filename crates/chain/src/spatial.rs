@@ -238,4 +238,12 @@ impl<R: Real> Force<R> {
             ang: add(self.ang, o.ang),
         }
     }
+    /// s self.
+    #[inline]
+    pub(crate) fn scale(&self, s: R) -> Self {
+        Self {
+            lin: scale(s, self.lin),
+            ang: scale(s, self.ang),
+        }
+    }
 }

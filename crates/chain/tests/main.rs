@@ -2,5 +2,6 @@
 
 mod common;
 mod conformance;
+mod posture;
 mod properties;
 mod urdf_errors;
