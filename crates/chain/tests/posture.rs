@@ -102,24 +102,19 @@ fn skew_residual<const N: usize>(chain: &Chain<f64, N>, q: &[f64; N], qd: &[f64;
         chain.mass_matrix(&axpy(q, H, qd)),
         chain.mass_matrix(&axpy(q, -H, qd)),
     );
-    let mut c = [[0.0; N]; N];
-    for k in 0..N {
-        let mut e = [0.0; N];
-        e[k] = 1.0;
-        let col = chain.coriolis_mul(&posture, qd, &e);
-        for i in 0..N {
-            c[i][k] = col[i];
-        }
-    }
+    // Column k of C is C e_k.
+    let columns: [[f64; N]; N] = core::array::from_fn(|k| {
+        let e: [f64; N] = core::array::from_fn(|i| if i == k { 1.0 } else { 0.0 });
+        chain.coriolis_mul(&posture, qd, &e)
+    });
+    let c = |i: usize, k: usize| columns[k][i];
+    let bdot = |a: usize, b: usize| (bp[a][b] - bm[a][b]) / (2.0 * H);
     let (mut worst, mut scale) = (0.0_f64, 1.0_f64);
-    for i in 0..N {
-        for k in 0..N {
-            let bdot = |a: usize, b: usize| (bp[a][b] - bm[a][b]) / (2.0 * H);
-            let n_ik = bdot(i, k) - 2.0 * c[i][k];
-            let n_ki = bdot(k, i) - 2.0 * c[k][i];
-            worst = worst.max((n_ik + n_ki).abs());
-            scale = scale.max(bdot(i, k).abs());
-        }
+    for (i, k) in (0..N).flat_map(|i| (0..N).map(move |k| (i, k))) {
+        let n_ik = bdot(i, k) - 2.0 * c(i, k);
+        let n_ki = bdot(k, i) - 2.0 * c(k, i);
+        worst = worst.max((n_ik + n_ki).abs());
+        scale = scale.max(bdot(i, k).abs());
     }
     worst / scale
 }
