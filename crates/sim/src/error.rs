@@ -86,6 +86,43 @@ pub enum SimError {
         #[source]
         source: ControlError,
     },
+    /// The n-joint model failed at time `t` (forward dynamics, a singular task Jacobian).
+    #[error("the arm model failed at t = {} s: {source}", Num(*.t))]
+    Model {
+        /// Time, s.
+        t: f64,
+        /// The model's error.
+        #[source]
+        source: fuzzymap_manipulator::ManipulatorError,
+    },
+    /// The inverse kinematics of p_d(t) did not converge: out of reach or at a singularity.
+    #[error(
+        "inverse kinematics of p_d at t = {} s did not converge in {steps} Newton steps \
+         (residual {} in task units): expected a reachable point away from singularities",
+        Num(*.t), Num(*.residual)
+    )]
+    InverseKinematics {
+        /// Time, s.
+        t: f64,
+        /// Largest remaining |p_d − k(q)|.
+        residual: f64,
+        /// Newton steps taken.
+        steps: usize,
+    },
+    /// The task Jacobian is too ill-conditioned along the path.
+    #[error(
+        "task Jacobian at t = {} s has condition number {}: expected ≤ {} \
+         (simulation.max_condition; move the path away from the singularity)",
+        Num(*.t), Num(*.condition), Num(*.limit)
+    )]
+    Conditioning {
+        /// Time, s.
+        t: f64,
+        /// σ_max / σ_min.
+        condition: f64,
+        /// The limit.
+        limit: f64,
+    },
     /// The arm model refused (bad parameters, unreachable start).
     #[error(transparent)]
     Arm(#[from] ArmError),

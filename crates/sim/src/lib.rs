@@ -4,6 +4,7 @@
 mod error;
 mod friction;
 mod metrics;
+mod nd;
 mod observer;
 mod plant;
 mod rng;
@@ -16,6 +17,11 @@ mod waypoints;
 pub use error::{Result, SimError};
 pub use friction::{ActuatorLag, CoulombModel, Friction};
 pub use metrics::{Metrics, MetricsCollector, WindowMetrics};
+pub use nd::{
+    condition_along, inverse_kinematics, nd_log_columns, start_on, task_velocity, NdConfig,
+    NdCsvLog, NdMetrics, NdObserver, NdRecording, NdRunOutput, NdSample, NdSimulator, NdWindow,
+    PathConditioning,
+};
 pub use observer::{CsvLog, Observer, Recording, Sample, LOG_COLUMNS};
 pub use plant::{Plant, PlantScales};
 pub use rng::NormalRng;
