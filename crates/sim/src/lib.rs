@@ -27,6 +27,6 @@ pub use plant::{Plant, PlantScales};
 pub use rng::NormalRng;
 pub use sensor::{Noise, SensorConfig, VelocitySource};
 pub use sim::{InitialState, RunOutput, SimConfig, Simulator};
-pub use task::{TaskCircle, TaskLine, TaskPoint, TaskTrajectory, TaskWaypoints};
+pub use task::{PlanarTask, TaskCircle, TaskLine, TaskPoint, TaskTrajectory, TaskWaypoints};
 pub use trajectory::{check_trajectory, Circle, Eq19, Line, Trajectory, TrajectoryKind};
 pub use waypoints::Waypoints;

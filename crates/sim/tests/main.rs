@@ -3,6 +3,7 @@
 mod closed_loop;
 mod friction;
 mod mujoco;
+mod nd_closed_loop;
 mod non_idealities;
 mod task_trajectories;
 mod trajectories;

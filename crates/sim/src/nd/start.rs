@@ -142,14 +142,14 @@ where
         if det < out.min_abs_det {
             (out.min_abs_det, out.t_min_det) = (det, t);
         }
-        if !(cond <= out.max_condition) {
+        if cond.is_nan() || cond > out.max_condition {
             (out.max_condition, out.t_max_condition) = (cond, t);
         }
         for (range, qi) in out.joint_range.iter_mut().zip(q) {
             *range = (range.0.min(qi), range.1.max(qi));
         }
     }
-    if !(out.max_condition <= max_condition) {
+    if out.max_condition.is_nan() || out.max_condition > max_condition {
         return Err(SimError::Conditioning {
             t: out.t_max_condition,
             condition: out.max_condition,

@@ -101,3 +101,28 @@ pub(crate) fn check_positive(key: &'static str, v: f64) -> Result<()> {
 pub(crate) fn dot<const M: usize>(a: &[f64; M], b: &[f64; M]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
+
+/// A SCARA [`crate::Trajectory`] (2 coordinates) seen as a [`TaskTrajectory`] of M = 2, so
+/// that the paper's trajectories run through the n-joint loop too.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanarTask<T>(pub T);
+
+impl<T: crate::Trajectory> TaskTrajectory<2> for PlanarTask<T> {
+    fn point(&self, t: f64) -> TaskPoint<2> {
+        let r = self.0.reference(t);
+        TaskPoint {
+            p: r.p,
+            v: r.v,
+            a: r.a,
+        }
+    }
+    fn duration(&self) -> f64 {
+        self.0.duration()
+    }
+    fn kind(&self) -> TrajectoryKind {
+        self.0.kind()
+    }
+    fn jump_times(&self) -> Vec<f64> {
+        self.0.jump_times()
+    }
+}
