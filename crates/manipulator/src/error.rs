@@ -40,6 +40,39 @@ pub enum ManipulatorError {
         /// det J of the factored matrix (product of the pivots so far, sign included).
         det: f64,
     },
+    /// The task has M coordinates where the Jacobian must be square (M = N joints) for J⁻¹.
+    #[error(
+        "the task Jacobian is {task} × {joints}: PD+MBT/PD+FMT need a square task Jacobian \
+         (task dimension = number of joints); no null-space term is implemented"
+    )]
+    NotSquare {
+        /// The number of joints N.
+        joints: usize,
+        /// The task dimension M.
+        task: usize,
+    },
+    /// The task type has a different dimension than the one the chain was instantiated with.
+    #[error("a {task} task has {expected} coordinates: the model was built for {found}")]
+    TaskDimension {
+        /// The task (`"position"`, `"planar"`, `"pose"`).
+        task: &'static str,
+        /// Its dimension.
+        expected: usize,
+        /// The M given.
+        found: usize,
+    },
+    /// A planar task on a chain whose joint does not move in the base x-y plane.
+    #[error(
+        "joint {} is not planar: its axis has base-z component {} at q = 0, expected ±1 \
+         (revolute) or 0 (prismatic) for a planar (x, y, phi) task",
+        .joint + 1, Num(*.axis_z)
+    )]
+    NotPlanar {
+        /// The 0-based joint index.
+        joint: usize,
+        /// The axis' base-z component at q = 0.
+        axis_z: f64,
+    },
     /// A state or torque is NaN or infinite.
     #[error("non-finite {what}")]
     NonFinite {

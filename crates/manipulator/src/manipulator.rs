@@ -55,6 +55,13 @@ pub trait Manipulator<R: Real, const N: usize, const M: usize> {
     /// The task coordinates p = k(q) (m, rad).
     fn task_position(&self, posture: &Self::Posture) -> [R; M];
 
+    /// The task error p̃ = p_d − p at this posture (m, rad). Provided: the difference,
+    /// element by element; a task with angles overrides it (wrapped angles, a rotation error).
+    fn task_error(&self, posture: &Self::Posture, desired: &[R; M], p: &[R; M]) -> [R; M] {
+        let _ = posture;
+        core::array::from_fn(|i| desired[i] - p[i])
+    }
+
     /// The task Jacobian J(q) = ∂k/∂q, M × N (row-major), so that ṗ = J q̇.
     fn task_jacobian(&self, posture: &Self::Posture) -> [[R; N]; M];
 
