@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use fuzzymap_experiment::chain::{is_chain_experiment, load_chain, parse_chain, TaskSpace};
+use fuzzymap_experiment::chain::{is_chain_experiment, load_chain, parse_chain, TaskKind};
 
 fn repo(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -35,9 +35,9 @@ fn err(text: &str, base: &Path) -> String {
 #[test]
 fn the_shipped_experiments_load() {
     for (file, joints, task) in [
-        ("experiments/planar3.toml", 3, TaskSpace::Planar),
-        ("experiments/ur5-position.toml", 3, TaskSpace::Position),
-        ("experiments/so100-position.toml", 3, TaskSpace::Position),
+        ("experiments/planar3.toml", 3, TaskKind::Planar),
+        ("experiments/ur5-position.toml", 3, TaskKind::Position),
+        ("experiments/so100-position.toml", 3, TaskKind::Position),
     ] {
         let text = std::fs::read_to_string(repo(file)).unwrap();
         assert!(is_chain_experiment(&text), "{file}");

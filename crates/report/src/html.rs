@@ -9,7 +9,8 @@ use crate::tables::Table;
 /// The style sheet, inlined. Figures are drawn at most their own size and scale down to the
 /// page's width (their text is drawn large enough to stay ≥ 10 px on a 400 px phone); a
 /// map/error pair stays side by side at every width. Tables scroll sideways.
-const CSS: &str = "body{font-family:sans-serif;max-width:1180px;margin:2em auto;padding:0 1em;\
+pub(crate) const CSS: &str =
+    "body{font-family:sans-serif;max-width:1180px;margin:2em auto;padding:0 1em;\
 color:#222;line-height:1.45}h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;\
 margin-top:2em}.table{overflow-x:auto;margin:.6em 0 1.4em}table{border-collapse:collapse;\
 font-size:.9em}th,td{border:1px solid #ccc;padding:.25em .6em;text-align:right}\
@@ -40,7 +41,7 @@ pub fn escape(s: &str) -> String {
 }
 
 /// Escapes `s` and turns `code` spans (pairs of backticks) into `<code>` elements.
-fn escape_code(s: &str) -> String {
+pub(crate) fn escape_code(s: &str) -> String {
     let mut out = String::new();
     for (i, part) in escape(s).split('`').enumerate() {
         if i % 2 == 1 {
@@ -58,7 +59,7 @@ fn inline_svg(svg: &str) -> String {
     svg.replacen(" xmlns=\"http://www.w3.org/2000/svg\"", "", 1)
 }
 
-fn table(out: &mut String, t: &Table) {
+pub(crate) fn table(out: &mut String, t: &Table) {
     let _ = write!(
         out,
         "<div class=\"table\"><table id=\"{}\"><caption>{}</caption><thead><tr>",
@@ -79,7 +80,7 @@ fn table(out: &mut String, t: &Table) {
     out.push_str("</tbody></table></div>\n");
 }
 
-fn figure(out: &mut String, f: &Figure) {
+pub(crate) fn figure(out: &mut String, f: &Figure) {
     let _ = write!(
         out,
         "<figure id=\"{}\"><h3>{}</h3><div class=\"panels\">",

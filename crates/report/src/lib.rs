@@ -9,6 +9,7 @@ mod findings;
 mod html;
 mod ideal;
 mod markdown;
+mod nd;
 mod plot;
 mod sweep;
 mod tables;
@@ -26,6 +27,7 @@ pub use embedded::{EmbeddedCore, EmbeddedLoad, EmbeddedLoadRow, EmbeddedRole};
 pub use error::{ReportError, Result};
 pub use figures::{figures, Figure};
 pub use html::escape;
+pub use nd::{render_nd, NdReport, NdReportData, NdRun};
 pub use sweep::{sweep_findings, sweep_html, SweepController, SweepData};
 pub use tables::Table;
 

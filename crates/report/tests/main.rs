@@ -1,5 +1,6 @@
 //! Integration tests of fuzzymap-report (one binary).
 
+mod nd_report;
 mod report;
 mod side_by_side;
 mod synthetic;

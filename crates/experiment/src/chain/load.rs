@@ -11,7 +11,7 @@ use super::raw::{
     RawChainControllers, RawChainExperiment, RawChainSimulation, RawDrive, RawTask,
     RawTaskTrajectory,
 };
-use super::{ChainExperiment, ChainGains, ChainSimSettings, TaskPath, TaskSpace};
+use super::{ChainExperiment, ChainGains, ChainSimSettings, TaskKind, TaskPath};
 use crate::budget;
 use crate::error::{ExperimentError, Result};
 use crate::raw::RawGains;
@@ -71,11 +71,11 @@ pub fn parse_chain(text: &str, source: &str, base: Option<&Path>) -> Result<Chai
     validate(raw, source, base).map_err(in_file)
 }
 
-fn task(t: RawTask) -> TaskSpace {
+fn task(t: RawTask) -> TaskKind {
     match t {
-        RawTask::Position => TaskSpace::Position,
-        RawTask::Planar => TaskSpace::Planar,
-        RawTask::Pose => TaskSpace::Pose,
+        RawTask::Position => TaskKind::Position,
+        RawTask::Planar => TaskKind::Planar,
+        RawTask::Pose => TaskKind::Pose,
     }
 }
 
@@ -291,7 +291,7 @@ fn validate(raw: RawChainExperiment, source: &str, base: Option<&Path>) -> Resul
     let file = urdf.display().to_string();
     let names = joint_names(&urdf_text, &file, &spec)?;
     let task = task(arm.task);
-    let (n, m) = (names.len(), task.dim());
+    let (n, m) = (names.len(), task.dimension());
     if n != m {
         return Err(ExperimentError::invalid(
             "arm.task",
@@ -316,7 +316,7 @@ fn validate(raw: RawChainExperiment, source: &str, base: Option<&Path>) -> Resul
         ));
     }
     let trajectory = path(raw.trajectory);
-    trajectory.check_dim(m, &task.coordinates().join(", "))?;
+    trajectory.check_dim(m, &task.coordinate_names().join(", "))?;
     let sim = sim_settings(raw.simulation, &trajectory, n)?;
     let gains = gains(raw.controllers)?;
     let settings = vec![
@@ -325,7 +325,7 @@ fn validate(raw: RawChainExperiment, source: &str, base: Option<&Path>) -> Resul
         ("joints".to_string(), names.join(", ")),
         (
             "task".to_string(),
-            format!("{} ({})", task.name(), task.coordinates().join(", ")),
+            format!("{} ({})", task.name(), task.coordinate_names().join(", ")),
         ),
         ("trajectory".to_string(), trajectory.description()),
     ];

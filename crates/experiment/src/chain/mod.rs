@@ -26,51 +26,14 @@ use std::path::PathBuf;
 
 use fuzzymap_chain::ChainSpec;
 use fuzzymap_control::Gains;
+pub use fuzzymap_manipulator::TaskKind;
 
-/// Which task coordinates the tool is controlled in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-#[non_exhaustive]
-pub enum TaskSpace {
-    /// The tool frame's origin in the base frame: (x, y, z), m.
-    Position,
-    /// A planar arm (joint axes along the base z): (x, y) of the tool, m, and its heading
-    /// φ about z, rad.
-    Planar,
-    /// Position and orientation of the tool frame: (x, y, z) m and an orientation error, rad.
-    Pose,
-}
-
-impl TaskSpace {
-    /// The task dimension M.
-    pub fn dim(self) -> usize {
-        match self {
-            TaskSpace::Position | TaskSpace::Planar => 3,
-            TaskSpace::Pose => 6,
-        }
-    }
-    /// The coordinates' names, as the logs' columns use them.
-    pub fn coordinates(self) -> &'static [&'static str] {
-        match self {
-            TaskSpace::Position => &["x", "y", "z"],
-            TaskSpace::Planar => &["x", "y", "phi"],
-            TaskSpace::Pose => &["x", "y", "z", "rx", "ry", "rz"],
-        }
-    }
-    /// How many leading coordinates are positions in m (the rest are angles in rad).
-    pub fn position_coordinates(self) -> usize {
-        match self {
-            TaskSpace::Position => 3,
-            TaskSpace::Planar => 2,
-            TaskSpace::Pose => 3,
-        }
-    }
-    /// The experiment file's word for it.
-    pub fn name(self) -> &'static str {
-        match self {
-            TaskSpace::Position => "position",
-            TaskSpace::Planar => "planar",
-            TaskSpace::Pose => "pose",
-        }
+/// How many leading task coordinates are positions in m (the rest are angles in rad): the
+/// position-error norm of the metrics is over them.
+pub fn position_coordinates(task: TaskKind) -> usize {
+    match task {
+        TaskKind::Planar => 2,
+        _ => 3,
     }
 }
 
@@ -133,7 +96,7 @@ pub struct ChainExperiment {
     /// Tool, locked joints, gravity and drives.
     pub spec: ChainSpec,
     /// The task coordinates.
-    pub task: TaskSpace,
+    pub task: TaskKind,
     /// The moving joints, base to tool (URDF names).
     pub joint_names: Vec<String>,
     /// Gains of the laws.

@@ -21,6 +21,9 @@ pub struct NdSample<const N: usize, const M: usize> {
     pub p: [f64; M],
     /// Their rates ṗ = J(q) q̇ (m/s, rad/s).
     pub p_dot: [f64; M],
+    /// The task error p̃ = p_d − p (the model's `task_error`: angles wrapped, a rotation
+    /// error for a pose task), m and rad.
+    pub task_error: [f64; M],
     /// The position-error norm ‖p_d − p‖ over the position coordinates, m.
     pub error_m: f64,
     /// The torque held over [t_k, t_k + Ts), N m.

@@ -77,7 +77,7 @@ impl<const N: usize, const M: usize> Sums<N, M> {
         self.e2 += s.error_m * s.error_m;
         self.e_max = self.e_max.max(s.error_m);
         for i in 0..M {
-            let d = s.reference.p[i] - s.p[i];
+            let d = s.task_error[i];
             self.c2[i] += d * d;
             self.c_max[i] = self.c_max[i].max(d.abs());
         }

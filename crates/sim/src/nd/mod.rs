@@ -207,7 +207,8 @@ impl<A> NdSimulator<A> {
         let posture = self.plant.posture(&state.q);
         let p = self.plant.task_position(&posture);
         let p_dot = mat_vec(&self.plant.task_jacobian(&posture), &state.qd);
-        let error_m = position_error(&reference.p, &p, self.config.position_coordinates);
+        let task_error = self.plant.task_error(&posture, &reference.p, &p);
+        let error_m = position_error(&task_error, self.config.position_coordinates);
         if error_m.is_nan() || error_m > self.config.error_bound_m {
             return Err(SimError::ErrorBound {
                 t,
@@ -231,6 +232,7 @@ impl<A> NdSimulator<A> {
             reference,
             p,
             p_dot,
+            task_error,
             error_m,
             tau,
         })
@@ -272,12 +274,7 @@ impl<A> NdSimulator<A> {
     }
 }
 
-/// ‖p_d − p‖ over the first `k` coordinates (the positions), m.
-pub(crate) fn position_error<const M: usize>(pd: &[f64; M], p: &[f64; M], k: usize) -> f64 {
-    pd.iter()
-        .zip(p)
-        .take(k)
-        .map(|(a, b)| (a - b) * (a - b))
-        .sum::<f64>()
-        .sqrt()
+/// ‖p̃‖ over the first `k` coordinates (the positions), m.
+pub(crate) fn position_error<const M: usize>(e: &[f64; M], k: usize) -> f64 {
+    e.iter().take(k).map(|v| v * v).sum::<f64>().sqrt()
 }

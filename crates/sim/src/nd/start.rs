@@ -36,7 +36,7 @@ where
     for _ in 0..MAX_NEWTON_STEPS {
         let posture = model.posture(&q);
         let p = model.task_position(&posture);
-        let r: [f64; N] = core::array::from_fn(|i| p_target[i] - p[i]);
+        let r = model.task_error(&posture, p_target, &p);
         residual = r.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
         if residual <= IK_TOLERANCE {
             return Ok(q);

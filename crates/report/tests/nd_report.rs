@@ -1,0 +1,70 @@
+//! The n-joint report (issue 14 item 5): per-joint torque and per-coordinate error panels, the
+//! tables from the data, no heat maps, inconsistent series refused.
+
+use fuzzymap_report::{render_nd, NdReportData, NdRun, ReportError};
+
+fn run(key: &str, scale: f64) -> NdRun {
+    let t: Vec<f64> = (0..200).map(|k| k as f64 * 0.01).collect();
+    let e: Vec<f64> = t.iter().map(|t| scale * 1e-3 * (1.0 + t.sin())).collect();
+    NdRun {
+        key: key.into(),
+        label: format!("law {key}"),
+        coordinate_error: vec![e.clone(), e.clone(), e.iter().map(|v| 0.1 * v).collect()],
+        tau: vec![e.iter().map(|v| v * 1e3).collect(); 3],
+        error_m: e,
+        t,
+        rms_error_m: scale * 1.2e-3,
+        max_error_m: scale * 2e-3,
+        variance_m2: scale * 1e-7,
+        rms_error_excl_m: scale * 1.1e-3,
+        rms_per_coordinate: vec![scale * 1e-3, scale * 2e-3, scale * 3e-3],
+        max_per_coordinate: vec![scale * 2e-3; 3],
+        rms_torque_nm: vec![1.5, 2.5, 3.5],
+        peak_torque_nm: vec![4.0, 5.0, 6.0],
+    }
+}
+
+fn data() -> NdReportData {
+    NdReportData {
+        title: "planar3 <arm>".into(),
+        settings: vec![("urdf".into(), "urdf/planar3.urdf".into())],
+        joint_names: vec!["j1".into(), "j2".into(), "j3".into()],
+        coordinate_names: vec!["x".into(), "y".into(), "phi".into()],
+        position_coordinates: 2,
+        facts: vec!["min |det J| along the path: 0.05".into()],
+        runs: vec![run("pd", 3.0), run("mbt", 1.0)],
+        notes: vec![],
+    }
+}
+
+#[test]
+fn panels_follow_the_joints_and_coordinates_and_tables_the_metrics() {
+    let r = render_nd(&data()).unwrap();
+    let ids: Vec<&str> = r.figures.iter().map(|f| f.id.as_str()).collect();
+    assert_eq!(ids, ["fig-error", "fig-coordinates", "fig-torques"]);
+    assert_eq!(r.figures[1].svgs.len(), 3, "one panel per coordinate");
+    assert_eq!(r.figures[2].svgs.len(), 3, "one panel per joint");
+    assert!(r.figures[2].svgs[2].contains("Torque of j3"));
+    assert!(r.figures[1].svgs[2].contains("mrad"), "phi is an angle");
+    assert!(r.html.contains("planar3 &lt;arm&gt;") && !r.html.contains("<arm>"));
+    assert!(!r.html.contains("heat"), "no angle × radius heat maps");
+    // the tables are the data: pd's RMS 3.6 mm, its phi RMS 9 mrad, j3's torques
+    assert!(
+        r.markdown.contains("| law pd | 3.6000 | 3.3000 | 6.0000 |"),
+        "{}",
+        r.markdown
+    );
+    assert!(r.markdown.contains("| 9.0000 |"));
+    assert!(r.markdown.contains("3.500 / 6.000"));
+    assert!(r.markdown.contains("min |det J| along the path: 0.05"));
+    assert!(r.results_markdown.contains("law mbt"));
+}
+
+#[test]
+fn series_that_do_not_match_the_joints_are_refused() {
+    let mut d = data();
+    d.runs[1].tau.pop();
+    let e = render_nd(&d).unwrap_err();
+    assert!(matches!(e, ReportError::BadData { .. }), "{e}");
+    assert!(e.to_string().contains("mbt"), "{e}");
+}
