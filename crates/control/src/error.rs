@@ -4,6 +4,7 @@ use fuzzymap_real::Num;
 
 use fuzzymap_arm::ArmError;
 use fuzzymap_fis::FisError;
+use fuzzymap_manipulator::ManipulatorError;
 
 /// What can go wrong in a controller.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -42,6 +43,13 @@ pub enum ControlError {
         #[from]
         source: ArmError,
     },
+    /// The manipulator model failed: a singular task Jacobian (with its pivot and det J), a
+    /// non-square task, an inertia matrix that is not positive definite, …
+    #[error(transparent)]
+    Manipulator {
+        /// The model's error.
+        source: ManipulatorError,
+    },
     /// A fuzzy map failed: no rule fired under [`fuzzymap_fis::NoFirePolicy::Error`], …
     #[error("fuzzy map `{map}`: {source}")]
     Fis {
@@ -50,6 +58,17 @@ pub enum ControlError {
         /// The inference engine's error.
         source: FisError,
     },
+}
+
+impl From<ManipulatorError> for ControlError {
+    /// The SCARA's own errors stay [`ControlError::Arm`] (as the SCARA laws always reported
+    /// them); every other model error is [`ControlError::Manipulator`].
+    fn from(e: ManipulatorError) -> Self {
+        match e {
+            ManipulatorError::Arm { source } => ControlError::Arm { source },
+            source => ControlError::Manipulator { source },
+        }
+    }
 }
 
 /// Result alias of the control crate.

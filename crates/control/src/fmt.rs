@@ -211,7 +211,7 @@ impl<R: Real, M: SugenoMap<R>> Controller<R> for PdFmt<R, M> {
         state: &JointState<R>,
         reference: &TaskReference<R>,
     ) -> Result<Vec2<R>> {
-        let Tracking { p, e, .. } = Tracking::new(self.arm.params(), t, state, reference)?;
+        let Tracking { p, e, .. } = Tracking::new(&self.arm, t, state, reference)?;
         let Gains { kp, kd } = self.gains;
         let sigma = e.sigma(kp);
         let u = [kd * sigma[0], kd * sigma[1]];

@@ -4,7 +4,7 @@ use fuzzymap_arm::{Arm, Vec2};
 use fuzzymap_real::Real;
 
 use crate::error::Result;
-use crate::posture::{adj_solve, det_tolerance, inverse_det, mul_transpose, Tracking};
+use crate::nd;
 use crate::types::{
     check_inputs, check_torque, Controller, Gains, JointState, TaskReference, TrackingError,
 };
@@ -15,6 +15,8 @@ use crate::types::{
 /// One step: sin/cos of q1 and q1 + q2 (two `sin_cos`), p = FK(q) and J from them, ṗ = J q̇,
 /// cos q2 = c1 c12 + s1 s12 for B (no third transcendental), J⁻¹ p̈_r by the adjugate and one
 /// division (J⁻¹ is never formed), then B times that vector (B J⁻¹ is never formed).
+/// The generic [`nd::PdMbt`] over the SCARA's `Manipulator` implementation computes it (the same
+/// bits and operation counts as this law's own code had; `tests/nd_bits.rs`).
 /// Table 2's gains: [`Gains::mbt_table2`] (kp = 100 1/s, kd = 200 N s/m).
 ///
 /// # Errors (per step)
@@ -37,10 +39,7 @@ use crate::types::{
 /// ```
 #[derive(Debug, Clone)]
 pub struct PdMbt<R> {
-    arm: Arm<R>,
-    gains: Gains<R>,
-    /// Singularity threshold on |det J|, m².
-    det_tol: R,
+    law: nd::PdMbt<Arm<R>, R, 2>,
 }
 
 impl<R: Real> PdMbt<R> {
@@ -49,12 +48,8 @@ impl<R: Real> PdMbt<R> {
     /// # Errors
     /// [`crate::ControlError::InvalidGain`].
     pub fn new(arm: Arm<R>, gains: Gains<R>) -> Result<Self> {
-        gains.validate()?;
-        let det_tol = det_tolerance(arm.params());
         Ok(PdMbt {
-            arm,
-            gains,
-            det_tol,
+            law: nd::PdMbt::new(arm, gains)?,
         })
     }
 }
@@ -66,18 +61,7 @@ impl<R: Real> Controller<R> for PdMbt<R> {
         state: &JointState<R>,
         reference: &TaskReference<R>,
     ) -> Result<Vec2<R>> {
-        let Tracking { posture, j, e, .. } = Tracking::new(self.arm.params(), t, state, reference)?;
-        let Gains { kp, kd } = self.gains;
-        let sigma = e.sigma(kp);
-        let accel = e.accel_ref(reference, kp);
-        let inv_det = inverse_det(j.det(), self.det_tol, state.q)?;
-        let qdd_r = adj_solve(&j, inv_det, accel);
-        let b_qdd = self
-            .arm
-            .mass_matrix_from_cos(posture.cos_q2())
-            .mul_vec(qdd_r);
-        let jt_sigma = mul_transpose(&j, sigma);
-        check_torque([kd * jt_sigma[0] + b_qdd[0], kd * jt_sigma[1] + b_qdd[1]])
+        self.law.torque(t, state, reference)
     }
 }
 

@@ -4,13 +4,14 @@ use fuzzymap_arm::{Arm, Vec2};
 use fuzzymap_real::Real;
 
 use crate::error::Result;
-use crate::posture::{mul_transpose, Tracking};
-use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
+use crate::nd;
+use crate::types::{Controller, Gains, JointState, TaskReference};
 
 /// PD in operational space: τ = Jᵀ (kp p̃ + kd p̃̇), with p̃ = p_d − p and p̃̇ = ṗ_d − ṗ.
 ///
 /// p = FK(q) and ṗ = J q̇ come from the measured q and q̇, J from the same two `sin_cos` calls as
-/// FK. Table 2's gains: [`Gains::pd_table2`] (kp = 20000 N/m, kd = 200 N s/m).
+/// FK. The generic [`nd::Pd`] over the SCARA's `Manipulator` implementation computes it (the
+/// same bits and operation counts as this law's own code had; `tests/nd_bits.rs`). Table 2's gains: [`Gains::pd_table2`] (kp = 20000 N/m, kd = 200 N s/m).
 ///
 /// # Example
 /// ```
@@ -27,8 +28,7 @@ use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 /// ```
 #[derive(Debug, Clone)]
 pub struct Pd<R> {
-    arm: Arm<R>,
-    gains: Gains<R>,
+    law: nd::Pd<Arm<R>, R, 2>,
 }
 
 impl<R: Real> Pd<R> {
@@ -37,13 +37,14 @@ impl<R: Real> Pd<R> {
     /// # Errors
     /// [`crate::ControlError::InvalidGain`].
     pub fn new(arm: Arm<R>, gains: Gains<R>) -> Result<Self> {
-        gains.validate()?;
-        Ok(Pd { arm, gains })
+        Ok(Pd {
+            law: nd::Pd::new(arm, gains)?,
+        })
     }
 
     /// The gains.
     pub fn gains(&self) -> Gains<R> {
-        self.gains
+        self.law.gains()
     }
 }
 
@@ -54,9 +55,6 @@ impl<R: Real> Controller<R> for Pd<R> {
         state: &JointState<R>,
         reference: &TaskReference<R>,
     ) -> Result<Vec2<R>> {
-        let Tracking { j, e, .. } = Tracking::new(self.arm.params(), t, state, reference)?;
-        let Gains { kp, kd } = self.gains;
-        let f = [kp * e.p[0] + kd * e.v[0], kp * e.p[1] + kd * e.v[1]];
-        check_torque(mul_transpose(&j, f))
+        self.law.torque(t, state, reference)
     }
 }

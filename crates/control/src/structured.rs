@@ -135,7 +135,7 @@ impl<R: Real, M: SugenoMap<R>> Controller<R> for PdFmtStructured<R, M> {
         state: &JointState<R>,
         reference: &TaskReference<R>,
     ) -> Result<Vec2<R>> {
-        let Tracking { posture, p, e, .. } = Tracking::new(self.arm.params(), t, state, reference)?;
+        let Tracking { posture, p, e, .. } = Tracking::new(&self.arm, t, state, reference)?;
         let Gains { kp, kd } = self.gains;
         let sigma = e.sigma(kp);
         let accel = e.accel_ref(reference, kp);

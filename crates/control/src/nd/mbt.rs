@@ -1,0 +1,95 @@
+//! PD+MBT (paper Eq. 10) for n joints.
+
+use core::marker::PhantomData;
+
+use fuzzymap_manipulator::{mat_t_vec, Manipulator};
+use fuzzymap_real::Real;
+
+use super::{GravityCompensation, GravityMap, NoGravityMap, Tracking};
+use crate::error::Result;
+use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
+
+/// PD+MBT, Eq. 10, for a square task: τ = Jᵀ kd σ + B (J⁻¹ p̈_r) [+ g(q)], with
+/// σ = p̃̇ + kp p̃ and p̈_r = p̈_d + kp p̃̇ (issue 14: g exact or mapped where gravity acts).
+///
+/// One step: one posture; p, J from it; ṗ = J q̇; J factored once and J⁻¹ p̈_r solved (J⁻¹ is
+/// never formed); B times that vector ([`Manipulator::mass_matrix_mul`]; B J⁻¹ is never
+/// formed). Table 2's gains: [`Gains::mbt_table2`] (kp = 100 1/s, kd = 200 N s/m).
+///
+/// # Errors (per step)
+/// A singular J ([`crate::ControlError::Arm`] carrying det J for the SCARA,
+/// [`crate::ControlError::Manipulator`] otherwise); non-finite inputs; a failing gravity map.
+#[derive(Debug, Clone)]
+pub struct PdMbt<A, R, const N: usize, G = NoGravityMap> {
+    arm: A,
+    gains: Gains<R>,
+    gravity: GravityCompensation<G>,
+    joints: PhantomData<[R; N]>,
+}
+
+impl<A: Manipulator<R, N, N>, R: Real, const N: usize> PdMbt<A, R, N> {
+    /// The law for `arm` with `gains` and no gravity term ([`GravityCompensation::None`]).
+    ///
+    /// # Errors
+    /// [`crate::ControlError::InvalidGain`].
+    pub fn new(arm: A, gains: Gains<R>) -> Result<Self> {
+        Self::with_gravity(arm, gains, GravityCompensation::None)
+    }
+
+    /// The law for `arm` with `gains` plus the model's exact g(q)
+    /// ([`GravityCompensation::Exact`]).
+    ///
+    /// # Errors
+    /// [`crate::ControlError::InvalidGain`].
+    pub fn with_exact_gravity(arm: A, gains: Gains<R>) -> Result<Self> {
+        Self::with_gravity(arm, gains, GravityCompensation::Exact)
+    }
+}
+
+impl<A: Manipulator<R, N, N>, R: Real, const N: usize, G: GravityMap<R, N>> PdMbt<A, R, N, G> {
+    /// PD+MBT for `arm` with `gains` and a gravity term.
+    ///
+    /// # Errors
+    /// [`crate::ControlError::InvalidGain`].
+    pub fn with_gravity(arm: A, gains: Gains<R>, gravity: GravityCompensation<G>) -> Result<Self> {
+        gains.validate()?;
+        Ok(PdMbt {
+            arm,
+            gains,
+            gravity,
+            joints: PhantomData,
+        })
+    }
+
+    /// The gains.
+    pub fn gains(&self) -> Gains<R> {
+        self.gains
+    }
+
+    /// The manipulator model.
+    pub fn arm(&self) -> &A {
+        &self.arm
+    }
+}
+
+impl<A: Manipulator<R, N, N>, R: Real, const N: usize, G: GravityMap<R, N>> Controller<R, N, N>
+    for PdMbt<A, R, N, G>
+{
+    fn torque(
+        &mut self,
+        t: R,
+        state: &JointState<R, N>,
+        reference: &TaskReference<R, N>,
+    ) -> Result<[R; N]> {
+        let Tracking { posture, p, j, e } = Tracking::new(&self.arm, t, state, reference)?;
+        let Gains { kp, kd } = self.gains;
+        let sigma = e.sigma(kp);
+        let accel = e.accel_ref(reference, kp);
+        let factor = self.arm.factor_task(&posture, &j)?;
+        let qdd_r = self.arm.solve_factored(&factor, &j, &accel);
+        let b_qdd = self.arm.mass_matrix_mul(&posture, &qdd_r);
+        let jt_sigma = mat_t_vec(&j, &sigma);
+        let tau: [R; N] = core::array::from_fn(|i| kd * jt_sigma[i] + b_qdd[i]);
+        check_torque(self.gravity.add(&self.arm, &posture, &state.q, &p, tau)?)
+    }
+}
