@@ -87,9 +87,9 @@ pub enum ExperimentError {
     /// A fuzzy system.
     #[error("{0}")]
     Fis(#[from] FisError),
-    /// A URDF arm (reading or cutting the chain).
+    /// A URDF arm (reading or cutting the chain); boxed, the chain's errors are large.
     #[error("{0}")]
-    Chain(#[from] fuzzymap_chain::ChainError),
+    Chain(Box<fuzzymap_chain::ChainError>),
 }
 
 /// Where an [`ExperimentError`] is ([`ExperimentError::location`]); `None` where unknown.
@@ -174,5 +174,11 @@ pub(crate) trait ResultExt<T> {
 impl<T, E: Into<ExperimentError>> ResultExt<T> for core::result::Result<T, E> {
     fn context_with(self, what: impl FnOnce() -> String) -> Result<T> {
         self.map_err(|e| e.into().context(what()))
+    }
+}
+
+impl From<fuzzymap_chain::ChainError> for ExperimentError {
+    fn from(e: fuzzymap_chain::ChainError) -> Self {
+        ExperimentError::Chain(Box::new(e))
     }
 }

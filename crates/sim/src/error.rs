@@ -91,9 +91,9 @@ pub enum SimError {
     Model {
         /// Time, s.
         t: f64,
-        /// The model's error.
+        /// The model's error (boxed: a chain's errors are large).
         #[source]
-        source: fuzzymap_manipulator::ManipulatorError,
+        source: Box<fuzzymap_manipulator::ManipulatorError>,
     },
     /// The inverse kinematics of p_d(t) did not converge: out of reach or at a singularity.
     #[error(

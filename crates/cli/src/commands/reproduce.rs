@@ -4,6 +4,7 @@
 
 mod context;
 mod maps;
+mod nd;
 mod output;
 mod progress;
 mod runs;
@@ -170,6 +171,21 @@ fn measure_load(
 
 /// Runs `fuzzymap reproduce`.
 pub(crate) fn run(args: Args) -> Result<ExitCode> {
+    if let Some(path) = args.experiment.as_deref() {
+        let text =
+            std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+        if experiment::chain::is_chain_experiment(&text) {
+            if args.embedded.is_some() {
+                anyhow::bail!(
+                    "--embedded: the measured Cortex-M load is for the paper's SCARA; an \
+                     experiment for a URDF arm ({}) takes no embedded.json",
+                    path.display()
+                );
+            }
+            nd::run(path, &args.out, true)?;
+            return Ok(ExitCode::SUCCESS);
+        }
+    }
     let setup = experiment::load(args.experiment.as_deref())?;
     let paths = Paths {
         out: &args.out,

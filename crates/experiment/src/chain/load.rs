@@ -316,6 +316,7 @@ fn validate(raw: RawChainExperiment, source: &str, base: Option<&Path>) -> Resul
         ));
     }
     let trajectory = path(raw.trajectory);
+    check_model(&names, &urdf_text, &file, &spec, task)?;
     trajectory.check_dim(m, &task.coordinate_names().join(", "))?;
     let sim = sim_settings(raw.simulation, &trajectory, n)?;
     let gains = gains(raw.controllers)?;
@@ -342,4 +343,33 @@ fn validate(raw: RawChainExperiment, source: &str, base: Option<&Path>) -> Resul
         mapping: raw.mapping,
         settings,
     })
+}
+
+/// Builds the task model once for the joint count, so that a task the chain cannot serve
+/// (a planar task on non-vertical axes) is refused at load.
+fn check_model(
+    names: &[String],
+    text: &str,
+    file: &str,
+    spec: &ChainSpec,
+    task: TaskKind,
+) -> Result<()> {
+    fn build<const N: usize>(
+        text: &str,
+        file: &str,
+        spec: &ChainSpec,
+        task: TaskKind,
+    ) -> Result<()> {
+        let chain = UrdfChain::<f64, N>::from_str_named(text, file, spec)?.chain;
+        fuzzymap_manipulator::TaskChain::<f64, N, N>::new(chain, task)
+            .map(|_| ())
+            .map_err(|e| {
+                ExperimentError::invalid("arm.task", format!("\"{}\"", task.name()), e.to_string())
+            })
+    }
+    match names.len() {
+        3 => build::<3>(text, file, spec, task),
+        6 => build::<6>(text, file, spec, task),
+        _ => Ok(()),
+    }
 }

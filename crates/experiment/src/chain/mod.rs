@@ -15,10 +15,12 @@
 //! coulomb_nm = 0.0
 //! ```
 
+mod controllers;
 mod load;
 mod path;
 mod raw;
 
+pub use controllers::{BoxedController, NdControllerId, NdControllerInfo, ND_CONTROLLERS};
 pub use load::{is_chain_experiment, load_chain, parse_chain, SUPPORTED_JOINTS};
 pub use path::TaskPath;
 

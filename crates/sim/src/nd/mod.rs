@@ -252,7 +252,10 @@ impl<A> NdSimulator<A> {
         let acc = |q: &[f64; N], qd: &[f64; N]| {
             self.plant
                 .forward_dynamics(q, qd, tau)
-                .map_err(|source| SimError::Model { t, source })
+                .map_err(|source| SimError::Model {
+                    t,
+                    source: Box::new(source),
+                })
         };
         let axpy = |x: &[f64; N], h: f64, y: &[f64; N]| core::array::from_fn(|i| x[i] + h * y[i]);
         let k1a = acc(&s.q, &s.qd)?;

@@ -44,7 +44,10 @@ where
         let j = model.task_jacobian(&posture);
         let dq = model
             .solve_task(&posture, &j, &r)
-            .map_err(|source| SimError::Model { t, source })?;
+            .map_err(|source| SimError::Model {
+                t,
+                source: Box::new(source),
+            })?;
         let biggest = dq.iter().fold(0.0, |m: f64, v| m.max(v.abs()));
         let scale = if biggest > MAX_STEP_RAD {
             MAX_STEP_RAD / biggest
@@ -81,7 +84,10 @@ where
     let j = model.task_jacobian(&posture);
     let qd = model
         .solve_task(&posture, &j, &r.v)
-        .map_err(|source| SimError::Model { t: 0.0, source })?;
+        .map_err(|source| SimError::Model {
+            t: 0.0,
+            source: Box::new(source),
+        })?;
     Ok(JointState { q, qd })
 }
 
