@@ -103,6 +103,10 @@ pub struct PathConditioning {
     pub max_condition: f64,
     /// When, s.
     pub t_max_condition: f64,
+    /// Smallest and largest eigenvalue of the task inertia Λ = J⁻ᵀ B J⁻¹ along the path (kg
+    /// for position rows, kg m² for angle rows): kd / Λ_min is the fastest decay rate of σ
+    /// under PD+MBT, and kd Ts / Λ_min must stay well below 2 for the sampled loop.
+    pub task_inertia_eig: (f64, f64),
     /// (min, max) of each joint along the path, rad.
     pub joint_range: Vec<(f64, f64)>,
     /// Points checked.
@@ -133,6 +137,7 @@ where
         t_min_det: 0.0,
         max_condition: 0.0,
         t_max_condition: 0.0,
+        task_inertia_eig: (f64::INFINITY, 0.0),
         joint_range: q0.iter().map(|&q| (q, q)).collect(),
         points: steps + 1,
     };
@@ -140,8 +145,17 @@ where
     for k in 0..=steps {
         let t = (k as f64 * step_s).min(duration);
         q = inverse_kinematics(model, &trajectory.point(t).p, &q, t)?;
-        let j = model.task_jacobian(&model.posture(&q));
+        let posture = model.posture(&q);
+        let j = model.task_jacobian(&posture);
         let m = DMatrix::from_fn(N, N, |r, c| j[r][c]);
+        let b = model.mass_matrix(&posture);
+        let b = DMatrix::from_fn(N, N, |r, c| b[r][c]);
+        if let Some(j_inv) = m.clone().try_inverse() {
+            let lambda = j_inv.transpose() * b * &j_inv;
+            let eig = nalgebra::SymmetricEigen::new(0.5 * (&lambda + lambda.transpose()));
+            out.task_inertia_eig.0 = out.task_inertia_eig.0.min(eig.eigenvalues.min());
+            out.task_inertia_eig.1 = out.task_inertia_eig.1.max(eig.eigenvalues.max());
+        }
         let det = m.determinant().abs();
         let sv = m.singular_values();
         let cond = sv.max() / sv.min();

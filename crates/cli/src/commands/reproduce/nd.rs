@@ -143,6 +143,15 @@ fn conditioning_facts(exp: &ChainExperiment, c: &PathConditioning, q0: &[f64]) -
             exp.sim.max_condition
         ),
         format!(
+            "Task inertia Λ = J⁻ᵀ B J⁻¹ along the path: eigenvalues in [{:.4}, {:.4}] (kg, or \
+             kg m² on an angle row); PD+MBT's kd = {} N s/m gives kd·Ts/Λ_min = {:.3} \
+             (the sampled loop needs it well below 2).",
+            c.task_inertia_eig.0,
+            c.task_inertia_eig.1,
+            exp.gains.mbt.kd,
+            exp.gains.mbt.kd / exp.sim.control_rate_hz / c.task_inertia_eig.0
+        ),
+        format!(
             "The runs start on the reference: q0 = IK(p_d(0)) = [{}] rad, q̇0 = J⁻¹ ṗ_d(0).",
             q0.join(", ")
         ),
@@ -281,11 +290,13 @@ fn print_results(
     );
     outln!(
         "Along the path: min |det J| = {:.4e} (t = {:.2} s), max condition number {:.2} \
-         (t = {:.2} s)\n",
+         (t = {:.2} s), task inertia eigenvalues [{:.4}, {:.4}]\n",
         c.min_abs_det,
         c.t_min_det,
         c.max_condition,
-        c.t_max_condition
+        c.t_max_condition,
+        c.task_inertia_eig.0,
+        c.task_inertia_eig.1
     );
     out!("{}", report.results_markdown);
     outln!(
