@@ -5,7 +5,7 @@
 //! 20,001 controller steps, 200,000 RK4 steps = 800,000 forward dynamics) and with 1 substep
 //! (80,000 forward dynamics), no log.
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{criterion_main, Criterion};
 use fuzzymap_chain::{ChainSpec, UrdfChain};
 use fuzzymap_control::{nd, Gains};
 use fuzzymap_manipulator::{TaskChain, TaskKind};
@@ -92,5 +92,8 @@ fn closed_loop(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, closed_loop);
-criterion_main!(benches);
+mod group {
+    #![allow(missing_docs)]
+    criterion::criterion_group!(benches, super::closed_loop);
+}
+criterion_main!(group::benches);
