@@ -7,4 +7,5 @@ mod errors;
 mod fmt_maps;
 mod laws;
 mod nd_bits;
+mod nd_chain;
 mod tracking;

@@ -102,7 +102,7 @@ impl<R: Real, const N: usize, const M: usize> TaskChain<R, N, M> {
         if kind == TaskKind::Planar {
             check_planar(&chain)?;
         }
-        let has_gravity = chain.gravity().iter().any(|g| *g != R::ZERO);
+        let has_gravity = gravity_acts(&chain);
         Ok(TaskChain {
             chain,
             kind,
@@ -145,6 +145,36 @@ fn check_planar<R: Real, const N: usize>(chain: &Chain<R, N>) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Whether g(q) can be non-zero: false for zero gravity, and for a chain whose revolute axes
+/// are all parallel to gravity and whose prismatic axes are all perpendicular to it at q = 0
+/// (a horizontal planar arm: turning about vertical axes keeps them vertical, so no joint
+/// motion changes the potential energy and g(q) ≡ 0).
+fn gravity_acts<R: Real, const N: usize>(chain: &Chain<R, N>) -> bool {
+    let g = chain.gravity().map(|x| x.to_f64());
+    let g_norm = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
+    if g_norm == 0.0 {
+        return false;
+    }
+    let posture = chain.posture(&[R::ZERO; N]);
+    let moves_against_gravity =
+        |(body, link): (&fuzzymap_chain::Placement<R>, &fuzzymap_chain::Link<R>)| {
+            let r = &body.rotation;
+            let a: [f64; 3] = core::array::from_fn(|i| {
+                (r[i][0] * link.axis[0] + r[i][1] * link.axis[1] + r[i][2] * link.axis[2]).to_f64()
+            });
+            let cos = (a[0] * g[0] + a[1] * g[1] + a[2] * g[2]) / g_norm;
+            match link.kind {
+                JointKind::Revolute => (cos.abs() - 1.0).abs() > 1e-9,
+                _ => cos.abs() > 1e-9,
+            }
+        };
+    posture
+        .bodies
+        .iter()
+        .zip(chain.links())
+        .any(moves_against_gravity)
 }
 
 /// φ error wrapped into (−π, π].
