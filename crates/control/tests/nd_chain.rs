@@ -200,3 +200,70 @@ fn the_complete_law_with_the_exact_model_keeps_zero_error() {
     let pose = full_law_keeps_zero_error(ur5_pose(), [0.4, -1.1, 1.3, -0.8, 1.2, 0.3]);
     assert!(pose < 1e-9, "ur5 pose: largest task error {pose:e}");
 }
+
+/// A "map" that returns the model's exact g(q) (from q): PD+MBT with it, with
+/// `ExactGravity` and with the run-time `GravityCompensation::Exact` give the same bits.
+#[derive(Clone)]
+struct ExactMap(TaskChain<f64, 3, 3>);
+
+impl nd::GravityMap<f64, 3> for ExactMap {
+    fn gravity_torque(
+        &mut self,
+        q: &[f64; 3],
+        _p_task: &[f64; 3],
+    ) -> fuzzymap_control::Result<[f64; 3]> {
+        Ok(self.0.gravity(&self.0.posture(q)))
+    }
+}
+
+#[test]
+fn the_gravity_term_chosen_by_type_or_at_run_time_is_the_same() {
+    let arm = ur5_position();
+    let (state, r) = (
+        JointState {
+            q: [0.4, -1.1, 1.3],
+            qd: [0.1, -0.2, 0.3],
+        },
+        TaskReference {
+            p: [0.3, 0.2, 0.4],
+            v: [0.1, 0.0, -0.1],
+            a: [0.0, 0.5, 0.0],
+        },
+    );
+    let gains = Gains::mbt_table2();
+    let bits = |t: [f64; 3]| t.map(f64::to_bits);
+    let exact = nd::PdMbt::with_exact_gravity(arm.clone(), gains)
+        .unwrap()
+        .torque(0.0, &state, &r)
+        .unwrap();
+    let run_time = nd::PdMbt::with_gravity(
+        arm.clone(),
+        gains,
+        nd::GravityCompensation::<nd::NoGravityMap>::Exact,
+    )
+    .unwrap()
+    .torque(0.0, &state, &r)
+    .unwrap();
+    let mapped =
+        nd::PdMbt::with_gravity(arm.clone(), gains, nd::MappedGravity(ExactMap(arm.clone())))
+            .unwrap()
+            .torque(0.0, &state, &r)
+            .unwrap();
+    let none = nd::PdMbt::new(arm.clone(), gains)
+        .unwrap()
+        .torque(0.0, &state, &r)
+        .unwrap();
+    assert_eq!(bits(run_time), bits(exact));
+    assert_eq!(bits(mapped), bits(exact));
+    let g = arm.gravity(&arm.posture(&state.q));
+    close(
+        &exact,
+        &core::array::from_fn::<f64, 3, _>(|i| none[i] + g[i]),
+        1e-15,
+        "τ + g",
+    );
+    assert!(
+        g.iter().any(|x| x.abs() > 1.0),
+        "the UR5 carries its arm: {g:?}"
+    );
+}

@@ -5,7 +5,7 @@ use core::marker::PhantomData;
 use fuzzymap_manipulator::{mat_t_vec, Manipulator};
 use fuzzymap_real::Real;
 
-use super::{GravityCompensation, GravityMap, NoGravityMap, Tracking};
+use super::{ExactGravity, GravityTerm, NoGravity, Tracking};
 use crate::error::Result;
 use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 
@@ -24,38 +24,39 @@ use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 /// # Errors (per step)
 /// A singular J; non-finite inputs; a failing gravity map.
 #[derive(Debug, Clone)]
-pub struct FullModel<A, R, const N: usize, G = NoGravityMap> {
+pub struct FullModel<A, R, const N: usize, G = NoGravity> {
     arm: A,
     gains: Gains<R>,
-    gravity: GravityCompensation<G>,
+    gravity: G,
     joints: PhantomData<[R; N]>,
 }
 
-impl<A: Manipulator<R, N, N>, R: Real, const N: usize> FullModel<A, R, N> {
-    /// The law for `arm` with `gains` and no gravity term ([`GravityCompensation::None`]).
+impl<A: Manipulator<R, N, N>, R: Real, const N: usize> FullModel<A, R, N, NoGravity> {
+    /// The law for `arm` with `gains` and no gravity term ([`NoGravity`]).
     ///
     /// # Errors
     /// [`crate::ControlError::InvalidGain`].
     pub fn new(arm: A, gains: Gains<R>) -> Result<Self> {
-        Self::with_gravity(arm, gains, GravityCompensation::None)
+        Self::with_gravity(arm, gains, NoGravity)
     }
+}
 
-    /// The law for `arm` with `gains` plus the model's exact g(q)
-    /// ([`GravityCompensation::Exact`]).
+impl<A: Manipulator<R, N, N>, R: Real, const N: usize> FullModel<A, R, N, ExactGravity> {
+    /// The law for `arm` with `gains` plus the model's exact g(q) ([`ExactGravity`]).
     ///
     /// # Errors
     /// [`crate::ControlError::InvalidGain`].
     pub fn with_exact_gravity(arm: A, gains: Gains<R>) -> Result<Self> {
-        Self::with_gravity(arm, gains, GravityCompensation::Exact)
+        Self::with_gravity(arm, gains, ExactGravity)
     }
 }
 
-impl<A: Manipulator<R, N, N>, R: Real, const N: usize, G: GravityMap<R, N>> FullModel<A, R, N, G> {
+impl<A: Manipulator<R, N, N>, R: Real, const N: usize, G: GravityTerm<R, N>> FullModel<A, R, N, G> {
     /// The complete law for `arm` with `gains` and a gravity term.
     ///
     /// # Errors
     /// [`crate::ControlError::InvalidGain`].
-    pub fn with_gravity(arm: A, gains: Gains<R>, gravity: GravityCompensation<G>) -> Result<Self> {
+    pub fn with_gravity(arm: A, gains: Gains<R>, gravity: G) -> Result<Self> {
         gains.validate()?;
         Ok(FullModel {
             arm,
@@ -76,7 +77,7 @@ impl<A: Manipulator<R, N, N>, R: Real, const N: usize, G: GravityMap<R, N>> Full
     }
 }
 
-impl<A: Manipulator<R, N, N>, R: Real, const N: usize, G: GravityMap<R, N>> Controller<R, N, N>
+impl<A: Manipulator<R, N, N>, R: Real, const N: usize, G: GravityTerm<R, N>> Controller<R, N, N>
     for FullModel<A, R, N, G>
 {
     fn torque(

@@ -29,8 +29,85 @@ pub trait GravityMap<R: Real, const N: usize> {
     fn gravity_torque(&mut self, q: &[R; N], p_task: &[R; N]) -> Result<[R; N]>;
 }
 
-/// The placeholder map of laws without a mapped gravity term (never evaluated: only
-/// [`GravityCompensation::Mapped`] calls a map).
+/// The gravity term a law adds to its torque, chosen by type: [`NoGravity`] (the paper's laws;
+/// a zero-sized type, so the SCARA laws compile to exactly what they were), [`ExactGravity`]
+/// (the model's g(q)), [`MappedGravity`] (a [`GravityMap`]), or [`GravityCompensation`] (one of
+/// the three chosen at run time, e.g. by an experiment file).
+pub trait GravityTerm<R: Real, const N: usize> {
+    /// τ + the gravity term, N·m.
+    ///
+    /// # Errors
+    /// A failing gravity map.
+    fn add<A: Manipulator<R, N, N>>(
+        &mut self,
+        arm: &A,
+        posture: &A::Posture,
+        q: &[R; N],
+        p_task: &[R; N],
+        tau: [R; N],
+    ) -> Result<[R; N]>;
+}
+
+/// No gravity term: τ unchanged, bit for bit.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct NoGravity;
+
+/// The model's exact g(q) ([`Manipulator::gravity`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ExactGravity;
+
+/// A map's ĝ(q) ([`GravityMap`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct MappedGravity<G>(pub G);
+
+#[inline]
+fn plus<R: Real, const N: usize>(tau: [R; N], g: [R; N]) -> [R; N] {
+    core::array::from_fn(|i| tau[i] + g[i])
+}
+
+impl<R: Real, const N: usize> GravityTerm<R, N> for NoGravity {
+    #[inline]
+    fn add<A: Manipulator<R, N, N>>(
+        &mut self,
+        _arm: &A,
+        _posture: &A::Posture,
+        _q: &[R; N],
+        _p_task: &[R; N],
+        tau: [R; N],
+    ) -> Result<[R; N]> {
+        Ok(tau)
+    }
+}
+
+impl<R: Real, const N: usize> GravityTerm<R, N> for ExactGravity {
+    #[inline]
+    fn add<A: Manipulator<R, N, N>>(
+        &mut self,
+        arm: &A,
+        posture: &A::Posture,
+        _q: &[R; N],
+        _p_task: &[R; N],
+        tau: [R; N],
+    ) -> Result<[R; N]> {
+        Ok(plus(tau, arm.gravity(posture)))
+    }
+}
+
+impl<R: Real, const N: usize, G: GravityMap<R, N>> GravityTerm<R, N> for MappedGravity<G> {
+    #[inline]
+    fn add<A: Manipulator<R, N, N>>(
+        &mut self,
+        _arm: &A,
+        _posture: &A::Posture,
+        q: &[R; N],
+        p_task: &[R; N],
+        tau: [R; N],
+    ) -> Result<[R; N]> {
+        Ok(plus(tau, self.0.gravity_torque(q, p_task)?))
+    }
+}
+
+/// The placeholder map of [`GravityCompensation`] without a mapped term (never evaluated).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct NoGravityMap;
 
@@ -40,7 +117,8 @@ impl<R: Real, const N: usize> GravityMap<R, N> for NoGravityMap {
     }
 }
 
-/// Which gravity term a law adds to its torque.
+/// The gravity term chosen at run time (one branch per step; the types [`NoGravity`],
+/// [`ExactGravity`], [`MappedGravity`] choose it at compile time).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum GravityCompensation<G = NoGravityMap> {
     /// No term (the paper's laws: its SCARA moves in the horizontal plane).
@@ -52,26 +130,21 @@ pub enum GravityCompensation<G = NoGravityMap> {
     Mapped(G),
 }
 
-impl<G> GravityCompensation<G> {
-    /// The torque with the gravity term added (τ unchanged, bit for bit, for `None`).
+impl<R: Real, const N: usize, G: GravityMap<R, N>> GravityTerm<R, N> for GravityCompensation<G> {
     #[inline]
-    fn add<R: Real, const N: usize, A: Manipulator<R, N, N>>(
+    fn add<A: Manipulator<R, N, N>>(
         &mut self,
         arm: &A,
         posture: &A::Posture,
         q: &[R; N],
-        p: &[R; N],
+        p_task: &[R; N],
         tau: [R; N],
-    ) -> Result<[R; N]>
-    where
-        G: GravityMap<R, N>,
-    {
-        let g = match self {
-            GravityCompensation::None => return Ok(tau),
-            GravityCompensation::Exact => arm.gravity(posture),
-            GravityCompensation::Mapped(map) => map.gravity_torque(q, p)?,
-        };
-        Ok(core::array::from_fn(|i| tau[i] + g[i]))
+    ) -> Result<[R; N]> {
+        match self {
+            GravityCompensation::None => Ok(tau),
+            GravityCompensation::Exact => Ok(plus(tau, arm.gravity(posture))),
+            GravityCompensation::Mapped(map) => Ok(plus(tau, map.gravity_torque(q, p_task)?)),
+        }
     }
 }
 
