@@ -140,7 +140,9 @@ fn reference<const N: usize>(
     }
 }
 
-/// Runs the complete law (exact g) for 0.5 s from zero error; returns the largest task error.
+/// Runs the complete law (exact g) for 0.5 s from zero error; returns the largest task error
+/// (seen: ≤ 9.1e-14 m for planar3, 1.8e-14 for the UR5 pose; without the C q̇_r term planar3
+/// drifts to 3e-5 m).
 ///
 /// The law is evaluated at every RK4 stage (continuous-time control), step 50 µs: the σ loop
 /// B̄ σ̇ = −kd σ is stiff where the task inertia is small (planar3's φ, the UR5's wrist:
@@ -195,10 +197,10 @@ fn the_complete_law_with_the_exact_model_keeps_zero_error() {
         ),
     ];
     for (name, worst) in cases {
-        assert!(worst < 1e-9, "{name}: largest task error {worst:e} m");
+        assert!(worst < 1e-12, "{name}: largest task error {worst:e} m");
     }
     let pose = full_law_keeps_zero_error(ur5_pose(), [0.4, -1.1, 1.3, -0.8, 1.2, 0.3]);
-    assert!(pose < 1e-9, "ur5 pose: largest task error {pose:e}");
+    assert!(pose < 1e-12, "ur5 pose: largest task error {pose:e}");
 }
 
 /// A "map" that returns the model's exact g(q) (from q): PD+MBT with it, with
