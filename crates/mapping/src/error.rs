@@ -4,6 +4,7 @@ use fuzzymap_real::Num;
 
 use fuzzymap_anfis::AnfisError;
 use fuzzymap_arm::ArmError;
+use fuzzymap_chain::ChainError;
 use fuzzymap_fis::FisError;
 
 /// What can go wrong while configuring, training, loading or checking fuzzy maps.
@@ -91,6 +92,35 @@ pub enum MappingError {
         angle: f64,
         /// Radius, m.
         radius: f64,
+    },
+    /// The chain model refused a state (n-joint maps).
+    #[error("chain model: {0}")]
+    Chain(#[from] ChainError),
+    /// A size that grows as a product (grid points, rules, parameters) is above its budget.
+    #[error("{what}: {value} is above the budget of {limit} ({hint})")]
+    Budget {
+        /// What was counted (`training grid points`, `rules of map jt_11`, …).
+        what: String,
+        /// The size asked for.
+        value: usize,
+        /// The budget.
+        limit: usize,
+        /// How to get under it.
+        hint: String,
+    },
+    /// An exact n × n matrix is singular at a joint state of the domain.
+    #[error("the exact {matrix} is singular at q = {q:?} rad")]
+    SingularAtState {
+        /// `"J"`, `"Jᵀ"` or `"B J⁻¹"`.
+        matrix: &'static str,
+        /// The joint state, rad.
+        q: Vec<f64>,
+    },
+    /// The arm lacks the structure a structured map set needs.
+    #[error("structured maps: {reason}")]
+    Structure {
+        /// Why (which joint, which axis, what was expected).
+        reason: String,
     },
 }
 

@@ -13,6 +13,8 @@ mod report;
 mod stability;
 mod train;
 
+pub mod nd;
+
 pub use config::{
     Algorithm, DomainConfig, ElbowChoice, ElementOverride, ElementSettings, InputVar,
     MappingConfig, MfType, OutputType, SetupConfig,

@@ -2,5 +2,6 @@
 
 mod common;
 mod margins;
+mod nd;
 mod roundtrip;
 mod training;

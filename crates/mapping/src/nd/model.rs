@@ -1,0 +1,186 @@
+//! The exact terms an n-joint map set is trained on and checked against: the task position
+//! p(q), Jᵀ(q), B(q) J(q)⁻¹ (paper Eq. 10) and g(q), from a `fuzzymap_chain::Chain`.
+
+use fuzzymap_chain::{Chain, JointKind, Placement};
+use nalgebra::{DMatrix, DVector};
+
+use crate::error::{MappingError, Result};
+
+/// The task coordinates of a chain (issue 14's task selections with a square Jacobian).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum NdTask {
+    /// (x, y, z) of the tool origin in the base frame, m; J = rows vx, vy, vz of the tool
+    /// Jacobian (LOCAL_WORLD_ALIGNED).
+    Position,
+    /// (x, y, φ) of a planar arm: the tool origin's x, y (m) and φ = atan2(R₁₀, R₀₀) (rad);
+    /// J = rows vx, vy, ωz.
+    Planar,
+}
+
+impl NdTask {
+    /// The task coordinates' names, in order (`x y z` or `x y phi`).
+    pub fn coordinate_names(self) -> [&'static str; 3] {
+        match self {
+            NdTask::Position => ["x", "y", "z"],
+            NdTask::Planar => ["x", "y", "phi"],
+        }
+    }
+
+    /// The rows of the 6 × N tool Jacobian that make the task Jacobian.
+    pub(crate) fn jacobian_rows(self) -> [usize; 3] {
+        match self {
+            NdTask::Position => [0, 1, 2],
+            NdTask::Planar => [0, 1, 5],
+        }
+    }
+
+    /// The task position of a tool placement.
+    pub(crate) fn position(self, tool: &Placement<f64>) -> [f64; 3] {
+        let [x, y, z] = tool.translation;
+        match self {
+            NdTask::Position => [x, y, z],
+            NdTask::Planar => [x, y, tool.rotation[1][0].atan2(tool.rotation[0][0])],
+        }
+    }
+}
+
+/// The exact terms at one joint state.
+///
+/// | Field | Unit | Meaning |
+/// |---|---|---|
+/// | `q` | rad | the joint state |
+/// | `p` | task units | task position p(q) |
+/// | `jt` | m (rad for φ columns) | Jᵀ(q), N × M |
+/// | `bjinv` | kg m (per task unit) | B(q) J(q)⁻¹, N × M (Eq. 10) |
+/// | `g` | N m | g(q), N |
+#[derive(Debug, Clone, PartialEq)]
+pub struct NdExact {
+    /// Joint state, rad.
+    pub q: Vec<f64>,
+    /// Task position.
+    pub p: Vec<f64>,
+    /// Jᵀ(q).
+    pub jt: DMatrix<f64>,
+    /// B(q) J(q)⁻¹.
+    pub bjinv: DMatrix<f64>,
+    /// g(q).
+    pub g: DVector<f64>,
+}
+
+/// The axis and origin of the chain's first joint in the base frame (what the structured maps
+/// rotate about).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BaseAxis {
+    /// Unit axis, base coordinates.
+    pub axis: [f64; 3],
+    /// A point on the axis (the joint frame's origin), m.
+    pub origin: [f64; 3],
+}
+
+/// What the n-joint mapping needs of an arm model: the joint count, the task and the exact
+/// terms at a joint state (a runtime-sized view of a `Chain<f64, N>`, so the training code is
+/// compiled once for every N).
+pub trait NdModel: Sync {
+    /// Number of moving joints N.
+    fn joints(&self) -> usize;
+    /// The task.
+    fn task(&self) -> NdTask;
+    /// True when gravity acts (g(q) not identically zero).
+    fn has_gravity(&self) -> bool;
+    /// The first joint's axis, if it is revolute.
+    fn base_axis(&self) -> Option<BaseAxis>;
+    /// The exact terms at `q` (N values, rad).
+    ///
+    /// # Errors
+    /// [`MappingError::Config`] for a wrong length, [`MappingError::SingularAtState`] where J
+    /// is singular.
+    fn exact(&self, q: &[f64]) -> Result<NdExact>;
+}
+
+/// A chain with a task: the [`NdModel`] of a URDF arm with N = 3 task coordinates.
+#[derive(Debug, Clone)]
+pub struct ChainModel<const N: usize> {
+    /// The chain (f64).
+    pub chain: Chain<f64, N>,
+    /// The task.
+    pub task: NdTask,
+}
+
+impl<const N: usize> ChainModel<N> {
+    /// The model of `chain` with `task`.
+    ///
+    /// # Errors
+    /// [`MappingError::Config`] unless N = 3 (the tasks have three coordinates and PD+FMT needs
+    /// a square Jacobian; no null-space term is implemented).
+    pub fn new(chain: Chain<f64, N>, task: NdTask) -> Result<Self> {
+        if N != 3 {
+            return Err(MappingError::Config {
+                key: "task".into(),
+                value: format!("{N} joints for a 3-coordinate task"),
+                expected: "as many joints as task coordinates (3): B J⁻¹ needs a square task \
+                           Jacobian; no null-space term is implemented",
+            });
+        }
+        Ok(Self { chain, task })
+    }
+}
+
+impl<const N: usize> NdModel for ChainModel<N> {
+    fn joints(&self) -> usize {
+        N
+    }
+
+    fn task(&self) -> NdTask {
+        self.task
+    }
+
+    fn has_gravity(&self) -> bool {
+        self.chain.gravity().iter().any(|&g| g != 0.0)
+    }
+
+    fn base_axis(&self) -> Option<BaseAxis> {
+        let first = self.chain.links().first()?;
+        (first.kind == JointKind::Revolute).then(|| {
+            let r = &first.joint_placement.rotation;
+            let a = first.axis;
+            let axis = core::array::from_fn(|i| r[i][0] * a[0] + r[i][1] * a[1] + r[i][2] * a[2]);
+            BaseAxis {
+                axis,
+                origin: first.joint_placement.translation,
+            }
+        })
+    }
+
+    fn exact(&self, q: &[f64]) -> Result<NdExact> {
+        let q: [f64; N] = q.try_into().map_err(|_| MappingError::Config {
+            key: "q".into(),
+            value: format!("{} values", q.len()),
+            expected: "one value per moving joint",
+        })?;
+        let (tool, j6) = self.chain.forward_kinematics_and_jacobian(&q);
+        let rows = self.task.jacobian_rows();
+        let m = rows.len();
+        let j = DMatrix::from_fn(m, N, |r, c| j6[rows[r]][c]);
+        let b = self.chain.mass_matrix(&q);
+        let b = DMatrix::from_fn(N, N, |r, c| b[r][c]);
+        let singular = || MappingError::SingularAtState {
+            matrix: "J",
+            q: q.to_vec(),
+        };
+        if m != N {
+            return Err(singular());
+        }
+        let jinv = j.clone().try_inverse().ok_or_else(singular)?;
+        if !jinv.iter().all(|v| v.is_finite()) {
+            return Err(singular());
+        }
+        let g = self.chain.gravity_torque(&q);
+        Ok(NdExact {
+            q: q.to_vec(),
+            p: self.task.position(&tool).to_vec(),
+            jt: j.transpose(),
+            bjinv: b * jinv,
+            g: DVector::from_column_slice(&g),
+        })
+    }
+}

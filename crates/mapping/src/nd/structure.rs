@@ -1,0 +1,132 @@
+//! The structure of an arm whose first joint turns about a fixed axis: the generalised
+//! structured maps of issue 14.
+//!
+//! Turning joint 1 by q1 turns the whole arm rigidly about its axis a (through o): the tool
+//! position is p(q) = o + S(q1) (p(0, q') − o) and every joint axis and lever turns with it, so
+//! the task Jacobian is J(q) = S(q1) J(0, q'), q' = (q2, …, qN). S is the rotation by q1 about a
+//! for the position task (Rodrigues), and blockdiag(Rz(±q1), 1) for the planar task (x, y, φ)
+//! about a = ±z. B(q) does not depend on q1 (the kinetic energy is invariant under a rigid
+//! turn of the whole arm), so
+//!
+//!   Jᵀ(q) = K(q')ᵀ S(q1)ᵀ,  B J⁻¹(q) = B(q') K(q')⁻¹ S(q1)ᵀ,  K(q') = J(0, q'),
+//!
+//! and only the elements of Kᵀ and B K⁻¹, functions of N − 1 joints, need maps; S(q1)ᵀ is
+//! applied exactly (one sin/cos of the measured q1). g(q) = g(0, q') when gravity is parallel
+//! to a. [`factorisation_residual`] checks all of it numerically on a model.
+
+use fuzzymap_real::Real;
+
+use crate::error::{MappingError, Result};
+use crate::nd::model::{NdModel, NdTask};
+
+/// Axes closer to ±z than this (in sin of the angle) are treated as ±z.
+const Z_AXIS_TOLERANCE: f64 = 1e-12;
+
+/// The rotation S(q1) of the task coordinates (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BaseRotation {
+    /// About ±z: (x, y) turn by `sign` · q1, the third coordinate (z or φ) stays.
+    AboutZ {
+        /// +1 for a = +z, −1 for a = −z.
+        sign: f64,
+    },
+    /// Position task about a general unit axis a (Rodrigues: S v = c v + s a × v + (1 − c)
+    /// (a · v) a).
+    Axis {
+        /// The unit axis, base coordinates.
+        axis: [f64; 3],
+    },
+}
+
+impl BaseRotation {
+    /// The rotation of `model`'s task by its first joint.
+    ///
+    /// # Errors
+    /// [`MappingError::Structure`] when joint 1 is not revolute, or (planar task) its axis is
+    /// not ±z.
+    pub fn of(model: &dyn NdModel) -> Result<Self> {
+        let a = model.base_axis().ok_or_else(|| MappingError::Structure {
+            reason: "joint 1 is not revolute: there is no rotation to factor out".into(),
+        })?;
+        let [x, y, z] = a.axis;
+        let off_z = (x * x + y * y).sqrt();
+        if off_z <= Z_AXIS_TOLERANCE {
+            return Ok(BaseRotation::AboutZ { sign: z.signum() });
+        }
+        match model.task() {
+            NdTask::Position => Ok(BaseRotation::Axis { axis: a.axis }),
+            NdTask::Planar => Err(MappingError::Structure {
+                reason: format!(
+                    "joint 1's axis is ({x}, {y}, {z}) in the base frame; the planar task \
+                     (x, y, phi) factors only about ±z"
+                ),
+            }),
+        }
+    }
+
+    /// A ← A S(q1)ᵀ for an N × 3 row-major matrix A: each row v becomes (S v)ᵀ. This is what
+    /// rebuilds Jᵀ from Kᵀ and B J⁻¹ from B K⁻¹ (4 multiplications and 2 additions per row
+    /// about ±z, after one sin/cos).
+    #[inline]
+    pub fn rotate_rows<R: Real>(&self, q1: R, a: &mut [R]) {
+        match *self {
+            BaseRotation::AboutZ { sign } => {
+                let (s, c) = q1.sin_cos();
+                let s = if sign < 0.0 { -s } else { s };
+                for row in a.chunks_exact_mut(3) {
+                    let (x, y) = (row[0], row[1]);
+                    row[0] = c * x - s * y;
+                    row[1] = s * x + c * y;
+                }
+            }
+            BaseRotation::Axis { axis } => {
+                let (s, c) = q1.sin_cos();
+                let k = axis.map(R::from_f64);
+                let one_c = R::ONE - c;
+                for row in a.chunks_exact_mut(3) {
+                    let v = [row[0], row[1], row[2]];
+                    let kv = k[0] * v[0] + k[1] * v[1] + k[2] * v[2];
+                    let cross = [
+                        k[1] * v[2] - k[2] * v[1],
+                        k[2] * v[0] - k[0] * v[2],
+                        k[0] * v[1] - k[1] * v[0],
+                    ];
+                    for i in 0..3 {
+                        row[i] = c * v[i] + s * cross[i] + one_c * kv * k[i];
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The largest deviation at `q` from the factorisation: max over the elements of
+/// |Jᵀ(q) − Kᵀ(q') S(q1)ᵀ|, |B J⁻¹(q) − B K⁻¹(q') S(q1)ᵀ| and, when `gravity` is true,
+/// |g(q) − g(0, q')|, each relative to the largest element of its matrix (≥ 1e-300).
+///
+/// # Errors
+/// [`BaseRotation::of`]'s and the model's errors.
+pub fn factorisation_residual(model: &dyn NdModel, q: &[f64], gravity: bool) -> Result<f64> {
+    let rot = BaseRotation::of(model)?;
+    let full = model.exact(q)?;
+    let mut q0 = q.to_vec();
+    q0[0] = 0.0;
+    let at0 = model.exact(&q0)?;
+    let rel = |a: &[f64], b: &[f64]| {
+        let scale = a.iter().fold(1e-300_f64, |m, v| m.max(v.abs()));
+        a.iter()
+            .zip(b)
+            .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs() / scale))
+    };
+    let mut worst = 0.0_f64;
+    for (exact, factor) in [(&full.jt, &at0.jt), (&full.bjinv, &at0.bjinv)] {
+        let mut rebuilt: Vec<f64> = factor.transpose().as_slice().to_vec();
+        rot.rotate_rows(q[0], &mut rebuilt);
+        let exact_rows: Vec<f64> = exact.transpose().as_slice().to_vec();
+        worst = worst.max(rel(&exact_rows, &rebuilt));
+    }
+    if gravity {
+        worst = worst.max(rel(full.g.as_slice(), at0.g.as_slice()));
+    }
+    Ok(worst)
+}
