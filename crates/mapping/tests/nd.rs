@@ -3,8 +3,8 @@
 
 use fuzzymap_chain::{ChainSpec, UrdfChain};
 use fuzzymap_mapping::nd::{
-    factorisation_residual, train_nd_maps, BaseRotation, ChainModel, JointBox, MapInput, NdBudget,
-    NdElementValue, NdMapConfig, NdMatrix, NdModel, NdTask, NdTrainedMaps,
+    base_rotation, factorisation_residual, train_nd_maps, BaseRotation, ChainModel, JointBox,
+    MapInput, NdBudget, NdElementValue, NdMapConfig, NdMatrix, NdModel, NdTask, NdTrainedMaps,
 };
 use fuzzymap_mapping::{MappingError, MfType, OutputType};
 
@@ -75,11 +75,11 @@ fn jacobian_and_b_jinv_factor_through_the_first_joint() {
     }
     // The UR5's first axis is z; the SO-100's is tilted by 2.7e-6 rad (its URDF's rpy 1.57079).
     assert_eq!(
-        BaseRotation::of(&ur5_arm3()),
+        base_rotation(&ur5_arm3()),
         Ok(BaseRotation::AboutZ { sign: 1.0 })
     );
     assert!(matches!(
-        BaseRotation::of(&so100_arm3()),
+        base_rotation(&so100_arm3()),
         Ok(BaseRotation::Axis { .. })
     ));
 }

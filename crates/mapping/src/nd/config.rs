@@ -17,7 +17,7 @@ use crate::nd::inputs::MapInput;
 /// | `output_type` | `linear` | – | consequent order |
 /// | `epochs` | 100 | – | ANFIS epochs (hybrid, step size adapted) |
 /// | `step_size` | 0.01 | – | initial step size |
-/// | `structured` | true | – | map Kᵀ and B K⁻¹ of q2… and rotate by q1 exactly ([`crate::nd::BaseRotation`]) |
+/// | `structured` | true | – | map Kᵀ and B K⁻¹ of q2… and rotate by q1 exactly ([`crate::nd::base_rotation`]) |
 /// | `gravity` | false | – | also map g(q) |
 /// | `prune` | true | – | drop the inputs an element does not depend on over the grid; constants need no map |
 /// | `domain` | – | rad | the joint box and its training grid ([`JointBox`]) |
@@ -99,15 +99,15 @@ impl NdMapConfig {
         }
         for (k, i) in self.inputs.iter().enumerate() {
             if self.inputs[..k].contains(i) {
-                return Err(bad("inputs", i.to_string(), "each input once"));
+                return Err(bad("inputs", format!("{i:?}"), "each input once"));
             }
             if matches!(i, MapInput::Joint(j) if *j >= joints) {
-                return Err(bad("inputs", i.to_string(), "a joint of the arm"));
+                return Err(bad("inputs", format!("{i:?}"), "a joint of the arm"));
             }
             if self.structured && !matches!(i, MapInput::Joint(j) if *j >= 1) {
                 return Err(bad(
                     "inputs",
-                    i.to_string(),
+                    format!("{i:?}"),
                     "joints q2 … qN for structured maps (q1 is applied exactly as a rotation)",
                 ));
             }

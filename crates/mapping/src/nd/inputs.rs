@@ -1,15 +1,12 @@
 //! What an n-joint map takes as inputs: any joint angle, any task coordinate, or the
 //! cylindrical coordinates of the tool position (issue 14 item 4).
 
-use core::fmt;
-
-use fuzzymap_real::Real;
-
 use crate::error::{MappingError, Result};
 use crate::nd::model::NdTask;
 
 /// One input of an n-joint map, computed from the measured joint state q and the task
-/// position p = FK(q) (which the controller has anyway).
+/// position p = FK(q) (which the controller has anyway): `fuzzymap_control::NdInput`, the type
+/// the n-joint PD+FMT feeds its maps with.
 ///
 /// | Variant | Name | Unit | Value |
 /// |---|---|---|---|
@@ -17,83 +14,49 @@ use crate::nd::model::NdTask;
 /// | `Task(k)` | `x`, `y`, `z` / `phi` | m / rad | p_{k+1} |
 /// | `Radius` | `rho` | m | √(x² + y²) |
 /// | `Angle` | `theta` | rad | atan2(y, x) |
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum MapInput {
-    /// Joint angle q_{k+1} (k from 0), rad.
-    Joint(usize),
-    /// Task coordinate p_{k+1} (k from 0).
-    Task(usize),
-    /// Cylindrical radius ρ = √(x² + y²) of the tool position, m.
-    Radius,
-    /// Cylindrical angle θ = atan2(y, x) of the tool position, rad.
-    Angle,
-}
+pub use fuzzymap_control::NdInput as MapInput;
 
-impl MapInput {
-    /// Reads an input name (`q2`, `x`, `phi`, `rho`, `theta`) for an arm of `joints` joints and
-    /// `task`.
-    ///
-    /// # Errors
-    /// [`MappingError::Config`] naming the key `inputs` and what is accepted.
-    pub fn parse(name: &str, joints: usize, task: NdTask) -> Result<Self> {
-        let bad = || MappingError::Config {
-            key: "inputs".into(),
-            value: name.to_string(),
-            expected: "q1 … qN (a joint of the arm), a task coordinate (x, y, z or x, y, phi), \
-                       rho or theta",
-        };
-        if let Some(k) = name.strip_prefix('q') {
-            let k: usize = k.parse().map_err(|_| bad())?;
-            return (1..=joints)
-                .contains(&k)
-                .then(|| MapInput::Joint(k - 1))
-                .ok_or_else(bad);
-        }
-        match name {
-            "rho" => Ok(MapInput::Radius),
-            "theta" => Ok(MapInput::Angle),
-            _ => task
-                .coordinate_names()
-                .iter()
-                .position(|&c| c == name)
-                .map(MapInput::Task)
-                .ok_or_else(bad),
-        }
+/// Reads an input name (`q2`, `x`, `phi`, `rho`, `theta`) for an arm of `joints` joints and
+/// `task`.
+///
+/// # Errors
+/// [`MappingError::Config`] naming the key `inputs` and what is accepted.
+pub fn parse_input(name: &str, joints: usize, task: NdTask) -> Result<MapInput> {
+    let bad = || MappingError::Config {
+        key: "inputs".into(),
+        value: name.to_string(),
+        expected: "q1 … qN (a joint of the arm), a task coordinate (x, y, z or x, y, phi), \
+                   rho or theta",
+    };
+    if let Some(k) = name.strip_prefix('q') {
+        let k: usize = k.parse().map_err(|_| bad())?;
+        return (1..=joints)
+            .contains(&k)
+            .then(|| MapInput::Joint(k - 1))
+            .ok_or_else(bad);
     }
-
-    /// The input's name for an arm with `task` (`q2`, `x`, `phi`, `rho`, `theta`).
-    pub fn name(self, task: NdTask) -> String {
-        match self {
-            MapInput::Joint(k) => format!("q{}", k + 1),
-            MapInput::Task(k) => task
-                .coordinate_names()
-                .get(k)
-                .map_or_else(|| format!("p{}", k + 1), |s| (*s).to_string()),
-            MapInput::Radius => "rho".into(),
-            MapInput::Angle => "theta".into(),
-        }
-    }
-
-    /// The input's value at joint state `q` (rad) and task position `p`.
-    #[inline]
-    pub fn value<R: Real>(self, q: &[R], p: &[R]) -> R {
-        match self {
-            MapInput::Joint(k) => q[k],
-            MapInput::Task(k) => p[k],
-            MapInput::Radius => (p[0] * p[0] + p[1] * p[1]).sqrt(),
-            MapInput::Angle => p[1].atan2(p[0]),
-        }
+    match name {
+        "rho" => Ok(MapInput::Radius),
+        "theta" => Ok(MapInput::Angle),
+        _ => task
+            .coordinate_names()
+            .iter()
+            .position(|&c| c == name)
+            .map(MapInput::Task)
+            .ok_or_else(bad),
     }
 }
 
-impl fmt::Display for MapInput {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            MapInput::Joint(k) => write!(f, "q{}", k + 1),
-            MapInput::Task(k) => write!(f, "p{}", k + 1),
-            MapInput::Radius => f.write_str("rho"),
-            MapInput::Angle => f.write_str("theta"),
-        }
+/// The input's name for an arm with `task` (`q2`, `x`, `phi`, `rho`, `theta`).
+pub fn input_name(input: MapInput, task: NdTask) -> String {
+    match input {
+        MapInput::Joint(k) => format!("q{}", k + 1),
+        MapInput::Task(k) => task
+            .coordinate_names()
+            .get(k)
+            .map_or_else(|| format!("p{}", k + 1), |s| (*s).to_string()),
+        MapInput::Radius => "rho".into(),
+        MapInput::Angle => "theta".into(),
     }
 }
 
@@ -111,19 +74,19 @@ mod tests {
                 MapInput::Radius,
                 MapInput::Angle,
             ] {
-                assert_eq!(MapInput::parse(&input.name(task), 3, task), Ok(input));
+                assert_eq!(parse_input(&input_name(input, task), 3, task), Ok(input));
             }
         }
-        assert!(MapInput::parse("q4", 3, NdTask::Planar).is_err());
-        assert!(MapInput::parse("q0", 3, NdTask::Planar).is_err());
-        assert!(MapInput::parse("z", 3, NdTask::Planar).is_err());
-        assert!(MapInput::parse("phi", 3, NdTask::Position).is_err());
+        assert!(parse_input("q4", 3, NdTask::Planar).is_err());
+        assert!(parse_input("q0", 3, NdTask::Planar).is_err());
+        assert!(parse_input("z", 3, NdTask::Planar).is_err());
+        assert!(parse_input("phi", 3, NdTask::Position).is_err());
     }
 
     #[test]
     fn cylindrical_values() {
-        let p = [3.0, 4.0, 1.0];
-        let q = [0.1, 0.2, 0.3];
+        let p = [3.0_f64, 4.0, 1.0];
+        let q = [0.1_f64, 0.2, 0.3];
         assert!((MapInput::Radius.value(&q, &p) - 5.0).abs() < 1e-15);
         assert!((MapInput::Angle.value(&q, &p) - 4.0_f64.atan2(3.0)).abs() < 1e-15);
         assert!((MapInput::Joint(1).value(&q, &p) - 0.2).abs() < 1e-15);

@@ -7,7 +7,7 @@ use crate::error::{MappingError, Result};
 use crate::nd::element::{NdElement, NdMatrix};
 use crate::nd::inputs::MapInput;
 use crate::nd::model::NdTask;
-use crate::nd::structure::BaseRotation;
+use crate::nd::structure::{rotate_rows, BaseRotation};
 
 /// What stands for one element: a Sugeno map of some inputs, or a constant (an element that
 /// did not vary over the domain needs no map).
@@ -126,9 +126,8 @@ impl NdMapSet {
                 NdMatrix::Gravity => out.g.push(v),
             }
         }
-        if let Some(rot) = &self.rotation {
-            rot.rotate_rows(q[0], &mut out.jt);
-            rot.rotate_rows(q[0], &mut out.bjinv);
+        if let (Some(rot), Some(&q1)) = (&self.rotation, q.first()) {
+            rotate_rows(rot, q1, [&mut out.jt, &mut out.bjinv]);
         }
         Ok(out)
     }

@@ -111,7 +111,11 @@ pub fn train_nd_maps(
         .zip(summaries)
         .map(|((m, cost), training)| NdElementReport {
             element: m.element,
-            inputs: m.inputs.iter().map(|i| i.name(maps.task)).collect(),
+            inputs: m
+                .inputs
+                .iter()
+                .map(|&i| crate::nd::inputs::input_name(i, maps.task))
+                .collect(),
             cost,
             training,
         })

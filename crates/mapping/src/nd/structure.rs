@@ -22,80 +22,42 @@ use crate::nd::model::{NdModel, NdTask};
 /// Axes closer to ±z than this (in sin of the angle) are treated as ±z.
 const Z_AXIS_TOLERANCE: f64 = 1e-12;
 
-/// The rotation S(q1) of the task coordinates (see the module docs).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum BaseRotation {
-    /// About ±z: (x, y) turn by `sign` · q1, the third coordinate (z or φ) stays.
-    AboutZ {
-        /// +1 for a = +z, −1 for a = −z.
-        sign: f64,
-    },
-    /// Position task about a general unit axis a (Rodrigues: S v = c v + s a × v + (1 − c)
-    /// (a · v) a).
-    Axis {
-        /// The unit axis, base coordinates.
-        axis: [f64; 3],
-    },
+/// The rotation S(q1) of the task coordinates (see the module docs):
+/// `fuzzymap_control::NdRotation`, applied by the n-joint PD+FMT.
+pub use fuzzymap_control::NdRotation as BaseRotation;
+
+/// The rotation of `model`'s task by its first joint: about ±z when its axis is within 1e-12
+/// of ±z, else (position task) about the axis itself.
+///
+/// # Errors
+/// [`MappingError::Structure`] when joint 1 is not revolute, or (planar task) its axis is
+/// not ±z.
+pub fn base_rotation(model: &dyn NdModel) -> Result<BaseRotation> {
+    let a = model.base_axis().ok_or_else(|| MappingError::Structure {
+        reason: "joint 1 is not revolute: there is no rotation to factor out".into(),
+    })?;
+    let [x, y, z] = a.axis;
+    let off_z = (x * x + y * y).sqrt();
+    if off_z <= Z_AXIS_TOLERANCE {
+        return Ok(BaseRotation::AboutZ { sign: z.signum() });
+    }
+    match model.task() {
+        NdTask::Position => Ok(BaseRotation::Axis { axis: a.axis }),
+        NdTask::Planar => Err(MappingError::Structure {
+            reason: format!(
+                "joint 1's axis is ({x}, {y}, {z}) in the base frame; the planar task \
+                 (x, y, phi) factors only about ±z"
+            ),
+        }),
+    }
 }
 
-impl BaseRotation {
-    /// The rotation of `model`'s task by its first joint.
-    ///
-    /// # Errors
-    /// [`MappingError::Structure`] when joint 1 is not revolute, or (planar task) its axis is
-    /// not ±z.
-    pub fn of(model: &dyn NdModel) -> Result<Self> {
-        let a = model.base_axis().ok_or_else(|| MappingError::Structure {
-            reason: "joint 1 is not revolute: there is no rotation to factor out".into(),
-        })?;
-        let [x, y, z] = a.axis;
-        let off_z = (x * x + y * y).sqrt();
-        if off_z <= Z_AXIS_TOLERANCE {
-            return Ok(BaseRotation::AboutZ { sign: z.signum() });
-        }
-        match model.task() {
-            NdTask::Position => Ok(BaseRotation::Axis { axis: a.axis }),
-            NdTask::Planar => Err(MappingError::Structure {
-                reason: format!(
-                    "joint 1's axis is ({x}, {y}, {z}) in the base frame; the planar task \
-                     (x, y, phi) factors only about ±z"
-                ),
-            }),
-        }
-    }
-
-    /// A ← A S(q1)ᵀ for an N × 3 row-major matrix A: each row v becomes (S v)ᵀ. This is what
-    /// rebuilds Jᵀ from Kᵀ and B J⁻¹ from B K⁻¹ (4 multiplications and 2 additions per row
-    /// about ±z, after one sin/cos).
-    #[inline]
-    pub fn rotate_rows<R: Real>(&self, q1: R, a: &mut [R]) {
-        match *self {
-            BaseRotation::AboutZ { sign } => {
-                let (s, c) = q1.sin_cos();
-                let s = if sign < 0.0 { -s } else { s };
-                for row in a.chunks_exact_mut(3) {
-                    let (x, y) = (row[0], row[1]);
-                    row[0] = c * x - s * y;
-                    row[1] = s * x + c * y;
-                }
-            }
-            BaseRotation::Axis { axis } => {
-                let (s, c) = q1.sin_cos();
-                let k = axis.map(R::from_f64);
-                let one_c = R::ONE - c;
-                for row in a.chunks_exact_mut(3) {
-                    let v = [row[0], row[1], row[2]];
-                    let kv = k[0] * v[0] + k[1] * v[1] + k[2] * v[2];
-                    let cross = [
-                        k[1] * v[2] - k[2] * v[1],
-                        k[2] * v[0] - k[0] * v[2],
-                        k[0] * v[1] - k[1] * v[0],
-                    ];
-                    for i in 0..3 {
-                        row[i] = c * v[i] + s * cross[i] + one_c * kv * k[i];
-                    }
-                }
-            }
+/// A ← A S(q1)ᵀ for N × 3 row-major matrices (each row v becomes (S v)ᵀ), one `sin_cos`.
+pub(crate) fn rotate_rows<R: Real>(rot: &BaseRotation, q1: R, matrices: [&mut [R]; 2]) {
+    let sc = rot.sin_cos(q1);
+    for a in matrices {
+        for row in a.chunks_exact_mut(3) {
+            rot.rotate_row(sc, row);
         }
     }
 }
@@ -105,9 +67,9 @@ impl BaseRotation {
 /// |g(q) − g(0, q')|, each relative to the largest element of its matrix (≥ 1e-300).
 ///
 /// # Errors
-/// [`BaseRotation::of`]'s and the model's errors.
+/// [`base_rotation`]'s and the model's errors.
 pub fn factorisation_residual(model: &dyn NdModel, q: &[f64], gravity: bool) -> Result<f64> {
-    let rot = BaseRotation::of(model)?;
+    let rot = base_rotation(model)?;
     let full = model.exact(q)?;
     let mut q0 = q.to_vec();
     q0[0] = 0.0;
@@ -119,12 +81,11 @@ pub fn factorisation_residual(model: &dyn NdModel, q: &[f64], gravity: bool) -> 
             .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs() / scale))
     };
     let mut worst = 0.0_f64;
-    for (exact, factor) in [(&full.jt, &at0.jt), (&full.bjinv, &at0.bjinv)] {
-        let mut rebuilt: Vec<f64> = factor.transpose().as_slice().to_vec();
-        rot.rotate_rows(q[0], &mut rebuilt);
-        let exact_rows: Vec<f64> = exact.transpose().as_slice().to_vec();
-        worst = worst.max(rel(&exact_rows, &rebuilt));
-    }
+    let rows = |m: &nalgebra::DMatrix<f64>| m.transpose().as_slice().to_vec();
+    let (mut jt, mut bk) = (rows(&at0.jt), rows(&at0.bjinv));
+    rotate_rows(&rot, q[0], [&mut jt, &mut bk]);
+    worst = worst.max(rel(&rows(&full.jt), &jt));
+    worst = worst.max(rel(&rows(&full.bjinv), &bk));
     if gravity {
         worst = worst.max(rel(full.g.as_slice(), at0.g.as_slice()));
     }

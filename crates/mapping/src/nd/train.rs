@@ -9,10 +9,11 @@ use crate::error::{MappingError, Result};
 use crate::nd::config::NdMapConfig;
 use crate::nd::domain::JointBox;
 use crate::nd::element::{NdElement, NdMatrix};
+use crate::nd::inputs::input_name;
 use crate::nd::inputs::MapInput;
 use crate::nd::mapset::{NdElementMap, NdElementValue, NdMapSet, TASK_DIM};
-use crate::nd::model::{NdExact, NdModel};
-use crate::nd::structure::BaseRotation;
+use crate::nd::model::{NdExact, NdModel, NdTask};
+use crate::nd::structure::base_rotation;
 
 /// Relative tolerance under which an element counts as not varying with a joint.
 pub(crate) const DEPENDENCE_TOLERANCE: f64 = 1e-9;
@@ -99,6 +100,7 @@ fn dataset(element: NdElement, inputs: &[MapInput], pts: &[NdExact]) -> Result<D
 /// One element to train: its inputs after pruning, or the constant that stands for it.
 struct Job {
     element: NdElement,
+    task: NdTask,
     inputs: Vec<MapInput>,
     depends_on: Vec<usize>,
     constant: Option<f64>,
@@ -106,6 +108,7 @@ struct Job {
 
 fn plan(
     config: &NdMapConfig,
+    task: NdTask,
     domain: &JointBox,
     elements: &[NdElement],
     trn: &[NdExact],
@@ -142,6 +145,7 @@ fn plan(
             };
             Job {
                 element,
+                task,
                 inputs,
                 depends_on,
                 constant,
@@ -189,7 +193,7 @@ fn train_job(
     let mut fis: Fis<f64> = t.check_fis.unwrap_or(t.fis);
     fis.name = job.element.to_string();
     for (var, i) in fis.inputs.iter_mut().zip(&job.inputs) {
-        var.name = i.to_string();
+        var.name = input_name(*i, job.task);
     }
     if let Some(o) = fis.outputs.first_mut() {
         o.name = job.element.to_string();
@@ -212,7 +216,7 @@ fn train_job(
 /// vary), deterministic (ANFIS is, and results are collected in element order).
 ///
 /// # Errors
-/// [`NdMapConfig::validate`]'s errors, [`BaseRotation::of`]'s for structured maps, the
+/// [`NdMapConfig::validate`]'s errors, [`base_rotation`]'s for structured maps, the
 /// model's, and [`MappingError::Anfis`] when a map cannot be trained.
 pub fn train_nd_set(
     model: &dyn NdModel,
@@ -223,7 +227,7 @@ pub fn train_nd_set(
     config.validate(n)?;
     let rotation = config
         .structured
-        .then(|| BaseRotation::of(model))
+        .then(|| base_rotation(model))
         .transpose()?;
     let domain = if config.structured {
         config.domain.with_first_held()
@@ -233,7 +237,7 @@ pub fn train_nd_set(
     let trn = exact_grid(model, &domain.train_grid())?;
     let chk = exact_grid(model, &domain.check_grid())?;
     let elements = set_elements(n, config.structured, config.gravity);
-    let jobs = plan(config, &domain, &elements, &trn);
+    let jobs = plan(config, model.task(), &domain, &elements, &trn);
     progress.on_start(jobs.iter().filter(|j| j.constant.is_none()).count());
     let trained: Vec<(NdElementMap, NdTrainingSummary)> = jobs
         .par_iter()
