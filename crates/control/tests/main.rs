@@ -6,4 +6,5 @@ mod common;
 mod errors;
 mod fmt_maps;
 mod laws;
+mod nd_fmt;
 mod tracking;

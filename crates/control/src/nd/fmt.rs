@@ -356,7 +356,12 @@ impl<R: Real, A: Manipulator<R, N, N>, E: SugenoMap<R>, const N: usize> Controll
         let posture = self.arm.posture(&state.q);
         let p = self.arm.task_position(&posture);
         let j = self.arm.task_jacobian(&posture);
-        let e = TrackingError::new(reference, p, mat_vec(&j, &state.qd));
+        let pd = mat_vec(&j, &state.qd);
+        // p̃ through the manipulator (planar φ wrapped, a pose's rotation error); p̃̇ = ṗ_d − J q̇.
+        let e = TrackingError {
+            p: self.arm.task_error(&posture, &reference.p, &p),
+            v: core::array::from_fn(|i| reference.v[i] - pd[i]),
+        };
         let Gains { kp, kd } = self.gains;
         let sigma = e.sigma(kp);
         let u: [R; N] = core::array::from_fn(|i| kd * sigma[i]);

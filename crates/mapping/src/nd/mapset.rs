@@ -1,6 +1,7 @@
 //! A trained n-joint map set and its evaluation: the mapped Jᵀ, B J⁻¹ (and g) at a state.
 
-use fuzzymap_fis::{Evaluator, FisError, NoFirePolicy, SugenoMap};
+use fuzzymap_control::{NdFmtMaps, NdSlot};
+use fuzzymap_fis::{Evaluator, FisError, NoFirePolicy, SugenoMap, MAX_GRID_INPUTS};
 use fuzzymap_real::Real;
 
 use crate::error::{MappingError, Result};
@@ -154,6 +155,63 @@ impl NdMapSet {
                     .map_err(|source| self.fis_error(e.element, source)),
             })
             .collect()
+    }
+
+    /// The set as the n-joint PD+FMT takes it (`fuzzymap_control::PdFmtNd`), its maps cast
+    /// to scalar `R`; N must be the set's joint count.
+    ///
+    /// # Errors
+    /// [`MappingError::Config`] when N differs from the set's joints or a map has more than
+    /// 8 inputs; [`MappingError::Fis`] when a cast system does not validate.
+    pub fn to_fmt_maps<R: Real, const N: usize>(&self) -> Result<NdFmtMaps<Evaluator<R>, N, 3>> {
+        let expected = N * TASK_DIM * 2 + if self.maps_gravity() { N } else { 0 };
+        if self.joints != N || self.elements.len() != expected {
+            return Err(MappingError::Config {
+                key: "joints".into(),
+                value: format!(
+                    "{} joints, {} elements; asked for N = {N}",
+                    self.joints,
+                    self.elements.len()
+                ),
+                expected: "the set's joint count",
+            });
+        }
+        let mut slots = Vec::with_capacity(expected);
+        for (e, ev) in self.elements.iter().zip(self.evaluators::<R>()?) {
+            slots.push(match (ev, &e.value) {
+                (Some(map), _) => {
+                    let mut inputs = [MapInput::Joint(0); MAX_GRID_INPUTS];
+                    if e.inputs.len() > MAX_GRID_INPUTS {
+                        return Err(MappingError::Config {
+                            key: "inputs".into(),
+                            value: format!("{} inputs of {}", e.inputs.len(), e.element),
+                            expected: "at most 8 inputs per map",
+                        });
+                    }
+                    inputs[..e.inputs.len()].copy_from_slice(&e.inputs);
+                    NdSlot::Map {
+                        map,
+                        inputs,
+                        count: e.inputs.len(),
+                    }
+                }
+                (None, NdElementValue::Constant(c)) => NdSlot::Constant(*c),
+                (None, NdElementValue::Map(_)) => NdSlot::Constant(f64::NAN),
+            });
+        }
+        let mut it = slots.into_iter();
+        let mut next = || it.next().unwrap_or(NdSlot::Constant(f64::NAN));
+        let jt = core::array::from_fn(|_| core::array::from_fn(|_| next()));
+        let bjinv = core::array::from_fn(|_| core::array::from_fn(|_| next()));
+        let g = self
+            .maps_gravity()
+            .then(|| core::array::from_fn(|_| next()));
+        Ok(NdFmtMaps {
+            jt,
+            bjinv,
+            g,
+            rotation: self.rotation,
+        })
     }
 
     fn fis_error(&self, element: NdElement, source: FisError) -> MappingError {
