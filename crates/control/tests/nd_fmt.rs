@@ -94,7 +94,7 @@ fn controller_maps_equal_the_mapping_crates_bit_for_bit_and_cost_what_it_reports
                 .mapped(&q.map(Counted), &p.map(Counted), NoFirePolicy::Midpoint)
                 .unwrap();
             let c = OpCounts::read();
-            let (_, step) = nd_costs(&t.maps, std::slice::from_ref(&e)).unwrap();
+            let (_, step) = nd_costs(&t.maps, core::slice::from_ref(&e)).unwrap();
             assert_eq!(c.additions + c.multiplications, step.flops);
             assert_eq!(
                 (c.divisions, c.transcendentals),
@@ -149,7 +149,7 @@ fn torque_is_pd_mbt_within_the_stated_map_errors() {
             .map(|i| gains.kd * (ve[i] + gains.kp * pe[i]))
             .collect();
         let a: Vec<f64> = (0..3).map(|i| reference.a[i] + gains.kp * ve[i]).collect();
-        for i in 0..3 {
+        for (i, tau_i) in tau.iter().enumerate() {
             let exact: f64 = (0..3)
                 .map(|k| e.jt[(i, k)] * u[k] + e.bjinv[(i, k)] * a[k])
                 .sum();
@@ -159,9 +159,8 @@ fn torque_is_pd_mbt_within_the_stated_map_errors() {
                 })
                 .sum();
             assert!(
-                (tau[i] - exact).abs() <= bound * (1.0 + 1e-9) + 1e-9,
-                "joint {i} at {q:?}: {} vs {exact} (bound {bound})",
-                tau[i]
+                (tau_i - exact).abs() <= bound * (1.0 + 1e-9) + 1e-9,
+                "joint {i} at {q:?}: {tau_i} vs {exact} (bound {bound})"
             );
         }
     }
