@@ -27,5 +27,5 @@ pub use mapset::{NdElementMap, NdElementValue, NdMapSet, NdMapped};
 pub use model::{BaseAxis, ChainModel, NdExact, NdModel, NdTask};
 pub use report::{nd_costs, nd_margins, nd_matrix_errors, NdElementReport, NdErrorStats, NdMargin};
 pub use run::{train_nd_maps, NdTrainedMaps};
-pub use structure::{base_rotation, factorisation_residual, BaseRotation};
+pub use structure::{base_rotation, factorisation_residual, gravity_q1_residual, BaseRotation};
 pub use train::{train_nd_set, NdProgress, NdTrainingSummary};

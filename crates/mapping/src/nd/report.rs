@@ -20,7 +20,7 @@ use crate::nd::train::NdTrainingSummary;
 /// |---|---|---|
 /// | `max_abs_error` | element's | max \|mapped − exact\| |
 /// | `rms_error` | element's | √(mean (mapped − exact)²) |
-/// | `max_rel_error`, `rms_rel_error` | – | both over the element's range (NaN for an element constant to 1e-12 of its size) |
+/// | `max_rel_error`, `rms_rel_error` | – | both over the element's range (NaN for an element whose range is ≤ 1e-12 of its matrix's largest element) |
 /// | `range` | element's | max − min of the exact element |
 /// | `worst_q` | rad | the joint state of the largest error |
 /// | `no_fire` | – | points where the map fired no rule |
@@ -78,14 +78,15 @@ impl Acc {
         self.n += 1;
         self.no_fire += usize::from(no_fire);
     }
-    fn finish(self) -> NdErrorStats {
+    /// `scale`: the largest |element| of the element's matrix over the points.
+    fn finish(self, scale: f64) -> NdErrorStats {
         let rms = (self.sq / self.n.max(1) as f64).sqrt();
         let range = self.hi - self.lo;
         let max = self.max.max(0.0);
-        // An element constant to rounding (range ≤ 1e-12 of its size) has no relative error.
-        let size = self.hi.abs().max(self.lo.abs());
+        // An element constant to rounding (range ≤ 1e-12 of its matrix's largest element) has
+        // no relative error.
         let rel = |v: f64| {
-            if range > 1e-12 * size {
+            if range > 1e-12 * scale {
                 v / range
             } else {
                 f64::NAN
@@ -127,9 +128,17 @@ pub fn nd_matrix_errors(
             a.push(v, el.of(e), &e.q, m.no_fire > 0);
         }
     }
+    let scale = |m: NdMatrix| {
+        elements
+            .iter()
+            .zip(&acc)
+            .filter(|(e, _)| e.matrix == m)
+            .fold(0.0_f64, |s, (_, a)| s.max(a.hi.abs()).max(a.lo.abs()))
+    };
+    let scales: Vec<f64> = elements.iter().map(|e| scale(e.matrix)).collect();
     Ok(elements
         .into_iter()
-        .zip(acc.into_iter().map(Acc::finish))
+        .zip(acc.into_iter().zip(scales).map(|(a, s)| a.finish(s)))
         .collect())
 }
 

@@ -13,7 +13,7 @@ use crate::nd::model::NdModel;
 use crate::nd::report::{
     nd_costs, nd_margins, nd_matrix_errors, NdElementReport, NdErrorStats, NdMargin,
 };
-use crate::nd::structure::factorisation_residual;
+use crate::nd::structure::{factorisation_residual, gravity_q1_residual};
 use crate::nd::train::{exact_grid, train_nd_set, NdProgress};
 
 /// A trained n-joint map set with everything the report needs.
@@ -26,7 +26,8 @@ use crate::nd::train::{exact_grid, train_nd_set, NdProgress};
 /// | `step_cost` | one evaluation of the whole set per controller step (inputs, maps, rotation), counted |
 /// | `margins` | §4 over the checking grid |
 /// | `trajectory_margins` | §4 along the given states (empty if none) |
-/// | `factorisation_residual` | structured sets: max relative deviation from J = S(q1) K(q') on the checking grid |
+/// | `factorisation_residual` | structured sets: max relative deviation from Jᵀ = Kᵀ S(q1)ᵀ, B J⁻¹ = B K⁻¹ S(q1)ᵀ on the checking grid |
+/// | `gravity_q1_residual` | structured sets with g: max relative \|g(q) − g(0, q')\| on the checking grid |
 /// | `check_points` | points of the checking grid |
 #[derive(Debug, Clone)]
 pub struct NdTrainedMaps {
@@ -42,8 +43,11 @@ pub struct NdTrainedMaps {
     pub margins: Vec<NdMargin>,
     /// Margins along the trajectory.
     pub trajectory_margins: Vec<NdMargin>,
-    /// The structured factorisation's residual.
+    /// The structured factorisation's residual (Jᵀ and B J⁻¹).
     pub factorisation_residual: Option<f64>,
+    /// Structured sets mapping g: max relative |g(q) − g(0, q')| on the checking grid (what
+    /// mapping g without q1 neglects).
+    pub gravity_q1_residual: Option<f64>,
     /// Checking-grid points.
     pub check_points: usize,
 }
@@ -99,10 +103,19 @@ pub fn train_nd_maps(
         Some(_) => Some(
             check
                 .iter()
-                .map(|e| factorisation_residual(model, &e.q, config.gravity))
+                .map(|e| factorisation_residual(model, &e.q, false))
                 .try_fold(0.0_f64, |m, r| r.map(|r| m.max(r)))?,
         ),
         None => None,
+    };
+    let gravity_q1_residual = match (maps.rotation, config.gravity) {
+        (Some(_), true) => Some(
+            check
+                .iter()
+                .map(|e| gravity_q1_residual(model, &e.q))
+                .try_fold(0.0_f64, |m, r| r.map(|r| m.max(r)))?,
+        ),
+        _ => None,
     };
     let elements = maps
         .elements
@@ -128,6 +141,7 @@ pub fn train_nd_maps(
         margins,
         trajectory_margins,
         factorisation_residual,
+        gravity_q1_residual,
         check_points: check.len(),
     })
 }

@@ -91,3 +91,24 @@ pub fn factorisation_residual(model: &dyn NdModel, q: &[f64], gravity: bool) -> 
     }
     Ok(worst)
 }
+
+/// max |g(q) − g(0, q')| at `q` relative to max |g(q)|: zero to rounding when gravity is
+/// parallel to joint 1's axis (the UR5), small for the SO-100, whose first axis is 2.7e-6 rad
+/// off the vertical in its URDF.
+///
+/// # Errors
+/// The model's errors.
+pub fn gravity_q1_residual(model: &dyn NdModel, q: &[f64]) -> Result<f64> {
+    let full = model.exact(q)?;
+    let mut q0 = q.to_vec();
+    if let Some(q1) = q0.first_mut() {
+        *q1 = 0.0;
+    }
+    let at0 = model.exact(&q0)?;
+    let scale = full.g.iter().fold(1e-300_f64, |m, v| m.max(v.abs()));
+    Ok(full
+        .g
+        .iter()
+        .zip(at0.g.iter())
+        .fold(0.0_f64, |m, (a, b)| m.max((a - b).abs() / scale)))
+}
