@@ -236,3 +236,35 @@ fn sizes_above_the_budget_are_refused_before_training() {
         Err(MappingError::Config { .. })
     ));
 }
+
+#[test]
+fn a_task_chain_is_a_mapping_model_with_the_same_terms() {
+    use fuzzymap_manipulator::{TaskChain, TaskKind};
+    let cases = [
+        (planar3(), TaskKind::Planar),
+        (ur5_arm3(), TaskKind::Position),
+    ];
+    for (model, kind) in cases {
+        let tc = TaskChain::<f64, 3, 3>::new(model.chain.clone(), kind).expect("task chain");
+        assert_eq!(NdModel::task(&tc), model.task);
+        assert_eq!(tc.base_axis(), model.base_axis());
+        for q in states(3, 20) {
+            let (a, b) = (model.exact(&q).unwrap(), NdModel::exact(&tc, &q).unwrap());
+            let close = |x: &[f64], y: &[f64]| {
+                x.iter()
+                    .zip(y)
+                    .all(|(u, v)| (u - v).abs() <= 1e-12 * (1.0 + u.abs()))
+            };
+            assert!(close(&a.p, &b.p), "{kind:?} p at {q:?}");
+            assert!(
+                close(a.jt.as_slice(), b.jt.as_slice()),
+                "{kind:?} Jᵀ at {q:?}"
+            );
+            assert!(
+                close(a.bjinv.as_slice(), b.bjinv.as_slice()),
+                "{kind:?} B J⁻¹ at {q:?}"
+            );
+            assert!(close(a.g.as_slice(), b.g.as_slice()), "{kind:?} g at {q:?}");
+        }
+    }
+}

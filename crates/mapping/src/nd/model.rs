@@ -2,6 +2,7 @@
 //! p(q), Jᵀ(q), B(q) J(q)⁻¹ (paper Eq. 10) and g(q), from a `fuzzymap_chain::Chain`.
 
 use fuzzymap_chain::{Chain, JointKind, Placement};
+use fuzzymap_manipulator::{Manipulator, TaskChain, TaskKind};
 use nalgebra::{DMatrix, DVector};
 
 use crate::error::{MappingError, Result};
@@ -15,6 +16,26 @@ pub enum NdTask {
     /// (x, y, φ) of a planar arm: the tool origin's x, y (m) and φ = atan2(R₁₀, R₀₀) (rad);
     /// J = rows vx, vy, ωz.
     Planar,
+}
+
+impl TryFrom<TaskKind> for NdTask {
+    type Error = MappingError;
+
+    /// The mapping task of a `TaskChain`'s task (`Position`, `Planar`).
+    ///
+    /// # Errors
+    /// [`MappingError::Config`] for the 6-coordinate pose task (not mapped yet).
+    fn try_from(kind: TaskKind) -> Result<Self> {
+        match kind {
+            TaskKind::Position => Ok(NdTask::Position),
+            TaskKind::Planar => Ok(NdTask::Planar),
+            other => Err(MappingError::Config {
+                key: "task".into(),
+                value: other.name().to_string(),
+                expected: "position or planar (the n-joint maps take 3 task coordinates)",
+            }),
+        }
+    }
 }
 
 impl NdTask {
@@ -139,16 +160,7 @@ impl<const N: usize> NdModel for ChainModel<N> {
     }
 
     fn base_axis(&self) -> Option<BaseAxis> {
-        let first = self.chain.links().first()?;
-        (first.kind == JointKind::Revolute).then(|| {
-            let r = &first.joint_placement.rotation;
-            let a = first.axis;
-            let axis = core::array::from_fn(|i| r[i][0] * a[0] + r[i][1] * a[1] + r[i][2] * a[2]);
-            BaseAxis {
-                axis,
-                origin: first.joint_placement.translation,
-            }
-        })
+        first_axis(&self.chain)
     }
 
     fn exact(&self, q: &[f64]) -> Result<NdExact> {
@@ -163,23 +175,83 @@ impl<const N: usize> NdModel for ChainModel<N> {
         let j = DMatrix::from_fn(m, N, |r, c| j6[rows[r]][c]);
         let b = self.chain.mass_matrix(&q);
         let b = DMatrix::from_fn(N, N, |r, c| b[r][c]);
-        let singular = || MappingError::SingularAtState {
-            matrix: "J",
-            q: q.to_vec(),
-        };
-        if m != N {
-            return Err(singular());
-        }
-        let jinv = j.clone().try_inverse().ok_or_else(singular)?;
-        if !jinv.iter().all(|v| v.is_finite()) {
-            return Err(singular());
-        }
+        let bjinv = bjinv(&q, j.clone(), b)?;
         let g = self.chain.gravity_torque(&q);
         Ok(NdExact {
             q: q.to_vec(),
             p: self.task.position(&tool).to_vec(),
             jt: j.transpose(),
-            bjinv: b * jinv,
+            bjinv,
+            g: DVector::from_column_slice(&g),
+        })
+    }
+}
+
+/// The first joint's axis and origin of `chain` in the base frame, if it is revolute.
+fn first_axis<const N: usize>(chain: &Chain<f64, N>) -> Option<BaseAxis> {
+    let first = chain.links().first()?;
+    (first.kind == JointKind::Revolute).then(|| {
+        let r = &first.joint_placement.rotation;
+        let a = first.axis;
+        let axis = core::array::from_fn(|i| r[i][0] * a[0] + r[i][1] * a[1] + r[i][2] * a[2]);
+        BaseAxis {
+            axis,
+            origin: first.joint_placement.translation,
+        }
+    })
+}
+
+/// B J⁻¹ and the checks shared by both models.
+fn bjinv(q: &[f64], j: DMatrix<f64>, b: DMatrix<f64>) -> Result<DMatrix<f64>> {
+    let singular = || MappingError::SingularAtState {
+        matrix: "J",
+        q: q.to_vec(),
+    };
+    if !j.is_square() {
+        return Err(singular());
+    }
+    let jinv = j.try_inverse().ok_or_else(singular)?;
+    if !jinv.iter().all(|v| v.is_finite()) {
+        return Err(singular());
+    }
+    Ok(b * jinv)
+}
+
+/// The experiments' arm model: a `TaskChain` with a 3-coordinate task (position or planar)
+/// and N = 3 joints, its terms through the `Manipulator` trait (the laws' own kinematics).
+impl<const N: usize> NdModel for TaskChain<f64, N, 3> {
+    fn joints(&self) -> usize {
+        N
+    }
+
+    fn task(&self) -> NdTask {
+        NdTask::try_from(self.kind()).unwrap_or(NdTask::Position)
+    }
+
+    fn has_gravity(&self) -> bool {
+        Manipulator::has_gravity(self)
+    }
+
+    fn base_axis(&self) -> Option<BaseAxis> {
+        first_axis(self.chain())
+    }
+
+    fn exact(&self, q: &[f64]) -> Result<NdExact> {
+        let q: [f64; N] = q.try_into().map_err(|_| MappingError::Config {
+            key: "q".into(),
+            value: format!("{} values", q.len()),
+            expected: "one value per moving joint",
+        })?;
+        let posture = self.posture(&q);
+        let j = self.task_jacobian(&posture);
+        let b = self.mass_matrix(&posture);
+        let g = Manipulator::gravity(self, &posture);
+        let jm = DMatrix::from_fn(3, N, |r, c| j[r][c]);
+        Ok(NdExact {
+            q: q.to_vec(),
+            p: self.task_position(&posture).to_vec(),
+            jt: jm.transpose(),
+            bjinv: bjinv(&q, jm, DMatrix::from_fn(N, N, |r, c| b[r][c]))?,
             g: DVector::from_column_slice(&g),
         })
     }
