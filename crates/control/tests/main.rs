@@ -6,5 +6,6 @@ mod common;
 mod errors;
 mod fmt_maps;
 mod laws;
+mod nd_bits;
 mod nd_fmt;
 mod tracking;

@@ -1,13 +1,12 @@
-//! PD+FMT for n joints (`PdFmtNd`) with the maps `fuzzymap_mapping::nd` trains for the planar
+//! PD+FMT for n joints (`nd::PdFmt`) with the maps `fuzzymap_mapping::nd` trains for the planar
 //! 3-link arm (`crates/chain/tests/data/planar3.urdf`): the controller's mapped terms are the
 //! mapping crate's bit for bit, its operation count is the one the mapping crate reports, its
-//! torque stays within the maps' stated errors of PD+MBT with the exact terms, and a step
-//! allocates nothing.
+//! torque stays within the maps' stated errors of PD+MBT with the exact terms, a step
+//! allocates nothing; the UR5's mapped g (a `GravityMap`) is within its stated error.
 
 use fuzzymap_chain::{ChainSpec, UrdfChain};
-use fuzzymap_control::{
-    Controller, Gains, JointState, NdGravity, NoFirePolicy, PdFmtNd, TaskReference,
-};
+use fuzzymap_control::nd::{GravityCompensation, NoGravityMap, PdFmt};
+use fuzzymap_control::{Controller, Gains, JointState, NoFirePolicy, TaskReference};
 use fuzzymap_manipulator::{Manipulator, TaskChain, TaskKind};
 use fuzzymap_mapping::nd::{
     nd_costs, train_nd_maps, ChainModel, JointBox, MapInput, NdBudget, NdMapConfig, NdMatrix,
@@ -112,11 +111,11 @@ fn torque_is_pd_mbt_within_the_stated_map_errors() {
         kp: 100.0,
         kd: 200.0,
     };
-    let mut law = PdFmtNd::new(
+    let mut law = PdFmt::new(
         arm.clone(),
         gains,
         t.maps.to_fmt_maps::<f64, 3>().unwrap(),
-        NdGravity::None,
+        GravityCompensation::<NoGravityMap>::None,
     )
     .unwrap();
     let err = |m: NdMatrix, i: usize, k: usize| {
@@ -170,14 +169,14 @@ fn torque_is_pd_mbt_within_the_stated_map_errors() {
 fn one_step_allocates_nothing_and_a_state_outside_the_maps_is_an_error() {
     let (_, t) = trained(true);
     let arm = TaskChain::<f64, 3, 3>::new(chain(), TaskKind::Planar).unwrap();
-    let mut law = PdFmtNd::new(
+    let mut law = PdFmt::new(
         arm,
         Gains {
             kp: 100.0,
             kd: 200.0,
         },
         t.maps.to_fmt_maps::<f64, 3>().unwrap(),
-        NdGravity::None,
+        GravityCompensation::<NoGravityMap>::None,
     )
     .unwrap();
     let state = JointState {
@@ -199,16 +198,96 @@ fn one_step_allocates_nothing_and_a_state_outside_the_maps_is_an_error() {
         qd: [0.0; 3],
     };
     assert!(law.torque(0.0, &outside, &reference).is_err());
-    // Mapped gravity without g maps is refused.
-    let arm = TaskChain::<f64, 3, 3>::new(chain(), TaskKind::Planar).unwrap();
-    assert!(PdFmtNd::new(
-        arm,
-        Gains {
-            kp: 100.0,
-            kd: 200.0
+    // A set without g maps has no gravity map.
+    assert!(t.maps.to_gravity_map::<f64, 3>().unwrap().is_none());
+}
+
+#[test]
+fn mapped_gravity_of_the_ur5_is_within_its_stated_error_and_adds_to_the_torque() {
+    use fuzzymap_control::nd::GravityMap;
+    let spec = ["wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
+        .iter()
+        .fold(ChainSpec::new("tool0"), |s, j| s.lock(j, 0.0));
+    let urdf = include_str!("../../chain/tests/data/ur5_robot.urdf");
+    let chain = UrdfChain::<f64, 3>::from_str_named(urdf, "ur5_robot.urdf", &spec)
+        .unwrap()
+        .chain;
+    let arm = TaskChain::<f64, 3, 3>::new(chain, TaskKind::Position).unwrap();
+    let config = NdMapConfig {
+        inputs: vec![MapInput::Joint(1), MapInput::Joint(2)],
+        mfs: vec![3, 3],
+        mf_type: MfType::Trimf,
+        output_type: OutputType::Linear,
+        epochs: 5,
+        step_size: 0.01,
+        structured: true,
+        gravity: true,
+        prune: true,
+        domain: JointBox {
+            ranges: vec![[-0.5, 0.5], [-1.9, -0.9], [0.6, 1.8]],
+            points: vec![3, 7, 7],
         },
-        t.maps.to_fmt_maps::<f64, 3>().unwrap(),
-        NdGravity::Mapped
+        budget: NdBudget::default(),
+    };
+    let t = train_nd_maps(&arm, &config, &[], &()).unwrap();
+    let mut g_map = t
+        .maps
+        .to_gravity_map::<f64, 3>()
+        .unwrap()
+        .expect("g is mapped");
+    let gains = Gains {
+        kp: 100.0,
+        kd: 200.0,
+    };
+    let maps = || t.maps.to_fmt_maps::<f64, 3>().unwrap();
+    let mut with_g = PdFmt::new(
+        arm.clone(),
+        gains,
+        maps(),
+        GravityCompensation::Mapped(g_map.clone()),
     )
-    .is_err());
+    .unwrap();
+    let mut without = PdFmt::new(
+        arm.clone(),
+        gains,
+        maps(),
+        GravityCompensation::<NoGravityMap>::None,
+    )
+    .unwrap();
+    for q in [[-0.2, -1.5, 1.0], [0.3, -1.1, 1.5], [0.0, -1.7, 0.8]] {
+        let posture = arm.posture(&q);
+        let p = arm.task_position(&posture);
+        let g = g_map.gravity_torque(&q, &p).unwrap();
+        let exact = NdModel::exact(&arm, &q).unwrap().g;
+        for (i, (gi, ei)) in g.iter().zip(exact.iter()).enumerate() {
+            let stated = t
+                .errors
+                .iter()
+                .find(|(e, _)| e.matrix == NdMatrix::Gravity && e.row == i)
+                .unwrap()
+                .1;
+            // Off the checking grid: allow twice the stated maximum (+ rounding).
+            assert!(
+                (gi - ei).abs() <= 2.0 * stated.max_abs_error + 1e-9,
+                "g_{} at {q:?}: {gi} vs {ei}",
+                i + 1
+            );
+        }
+        let state = JointState {
+            q,
+            qd: [0.1, 0.0, -0.1],
+        };
+        let reference = TaskReference {
+            p,
+            v: [0.0; 3],
+            a: [0.0; 3],
+        };
+        let (a, b) = (
+            with_g.torque(0.0, &state, &reference).unwrap(),
+            without.torque(0.0, &state, &reference).unwrap(),
+        );
+        for i in 0..3 {
+            assert_eq!((b[i] + g[i]).to_bits(), a[i].to_bits());
+        }
+    }
 }

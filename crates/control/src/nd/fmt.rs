@@ -1,6 +1,6 @@
 //! PD+FMT for n joints (paper Eq. 11 with N × M element maps): τ = Ĵᵀ kd σ + (B J⁻¹)^ p̈_r
-//! (+ g, exact or mapped), the maps evaluated at the measured joint state and task position,
-//! allocation-free. The map inputs ([`NdInput`]) and the structured maps' exact rotation by q1
+//! (+ g: none, exact, or mapped by [`NdGravityMap`]), the maps evaluated at the measured joint
+//! state and task position, allocation-free. The map inputs ([`NdInput`]) and the structured maps' exact rotation by q1
 //! ([`NdRotation`]) live here, where the controller needs them without `std`;
 //! `fuzzymap-mapping` trains the maps with the same two types.
 
@@ -8,10 +8,10 @@ use fuzzymap_fis::{NoFirePolicy, SugenoMap, MAX_GRID_INPUTS};
 use fuzzymap_manipulator::{mat_vec, Manipulator};
 use fuzzymap_real::Real;
 
+use super::{GravityCompensation, GravityMap, NoGravityMap, Tracking};
+
 use crate::error::{ControlError, Result};
-use crate::types::{
-    check_inputs, check_torque, Controller, Gains, JointState, TaskReference, TrackingError,
-};
+use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 
 /// One input of an n-joint map, from the measured q and the task position p = k(q).
 ///
@@ -126,20 +126,16 @@ pub struct NdMappedTerms<R, const N: usize, const M: usize> {
     pub jt: [[R; M]; N],
     /// Mapped B J⁻¹, N × M.
     pub bjinv: [[R; M]; N],
-    /// Mapped g (zeros when g is not mapped).
-    pub g: [R; N],
 }
 
-/// The element maps of PD+FMT for N joints and M task coordinates (Jᵀ, B J⁻¹, optionally g),
-/// plain or structured ([`NdRotation`]).
+/// The element maps of PD+FMT for N joints and M task coordinates (Jᵀ and B J⁻¹), plain or
+/// structured ([`NdRotation`]); g is mapped apart ([`NdGravityMap`]).
 #[derive(Debug, Clone)]
 pub struct NdFmtMaps<E, const N: usize, const M: usize> {
     /// Jᵀ elements (structured: Kᵀ).
     pub jt: [[NdSlot<E>; M]; N],
     /// B J⁻¹ elements (structured: B K⁻¹).
     pub bjinv: [[NdSlot<E>; M]; N],
-    /// g elements, when mapped.
-    pub g: Option<[NdSlot<E>; N]>,
     /// The exact rotation by q1 of structured maps.
     pub rotation: Option<NdRotation>,
 }
@@ -168,12 +164,53 @@ fn eval_slot<R: Real, E: SugenoMap<R>>(
     }
 }
 
+/// Checks one slot's map: one output, `count` inputs (≤ 8) within q (N) and p (M).
+fn check_slot<R: Real, E: SugenoMap<R>, const N: usize, const M: usize>(
+    name: &'static str,
+    slot: &NdSlot<E>,
+) -> Result<()> {
+    let NdSlot::Map { map, inputs, count } = slot else {
+        return Ok(());
+    };
+    let bad = |what, found, expected| ControlError::MapShape {
+        map: name,
+        what,
+        found,
+        expected,
+    };
+    if *count > MAX_GRID_INPUTS || map.num_inputs() != *count {
+        return Err(bad(
+            "inputs",
+            map.num_inputs(),
+            "as many as the slot lists (at most 8)",
+        ));
+    }
+    if map.num_outputs() != 1 {
+        return Err(bad("outputs", map.num_outputs(), "1"));
+    }
+    for i in &inputs[..*count] {
+        match *i {
+            NdInput::Joint(k) if k >= N => {
+                return Err(bad("joint input", k + 1, "a joint of the arm"))
+            }
+            NdInput::Task(k) if k >= M => {
+                return Err(bad("task input", k + 1, "a task coordinate"))
+            }
+            NdInput::Radius | NdInput::Angle if M < 2 => {
+                return Err(bad("task coordinates", M, "x and y for rho, theta"))
+            }
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
 impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
     /// Checks every map's shape: one output, `count` inputs (≤ 8), inputs within q and p;
     /// a rotation needs M = 3.
     ///
     /// # Errors
-    /// [`ControlError::MapShape`] naming the matrix (`nd jt`, `nd bjinv`, `nd g`).
+    /// [`ControlError::MapShape`] naming the matrix (`nd jt`, `nd bjinv`).
     pub fn check<R: Real>(&self) -> Result<()>
     where
         E: SugenoMap<R>,
@@ -186,54 +223,16 @@ impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
                 expected: "3",
             });
         }
-        let rows = self
-            .jt
-            .iter()
-            .map(|r| ("nd jt", &r[..]))
-            .chain(self.bjinv.iter().map(|r| ("nd bjinv", &r[..])));
-        let g = self.g.iter().map(|g| ("nd g", &g[..]));
-        for (name, row) in rows.chain(g) {
-            for slot in row {
-                let NdSlot::Map { map, inputs, count } = slot else {
-                    continue;
-                };
-                let bad = |what, found, expected| ControlError::MapShape {
-                    map: name,
-                    what,
-                    found,
-                    expected,
-                };
-                if *count > MAX_GRID_INPUTS || map.num_inputs() != *count {
-                    return Err(bad(
-                        "inputs",
-                        map.num_inputs(),
-                        "as many as the slot lists (at most 8)",
-                    ));
-                }
-                if map.num_outputs() != 1 {
-                    return Err(bad("outputs", map.num_outputs(), "1"));
-                }
-                for i in &inputs[..*count] {
-                    match *i {
-                        NdInput::Joint(k) if k >= N => {
-                            return Err(bad("joint input", k + 1, "a joint of the arm"))
-                        }
-                        NdInput::Task(k) if k >= M => {
-                            return Err(bad("task input", k + 1, "a task coordinate"))
-                        }
-                        NdInput::Radius | NdInput::Angle if M < 2 => {
-                            return Err(bad("task coordinates", M, "x and y for rho, theta"))
-                        }
-                        _ => {}
-                    }
-                }
-            }
+        let jt = self.jt.iter().flatten().map(|s| ("nd jt", s));
+        let bj = self.bjinv.iter().flatten().map(|s| ("nd bjinv", s));
+        for (name, slot) in jt.chain(bj) {
+            check_slot::<R, E, N, M>(name, slot)?;
         }
         Ok(())
     }
 
-    /// The mapped Jᵀ, B J⁻¹ (and g) at joint state q (rad) and task position p; structured
-    /// maps are rotated by q1 exactly (one `sin_cos`). Allocates nothing.
+    /// The mapped Jᵀ and B J⁻¹ at joint state q (rad) and task position p; structured maps are
+    /// rotated by q1 exactly (one `sin_cos`). Allocates nothing.
     ///
     /// # Errors
     /// [`ControlError::Fis`] naming the matrix when a map fails (no rule fired under
@@ -250,7 +249,6 @@ impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
         let mut out = NdMappedTerms {
             jt: [[R::ZERO; M]; N],
             bjinv: [[R::ZERO; M]; N],
-            g: [R::ZERO; N],
         };
         for (name, slots, dst) in [
             ("nd jt", &self.jt, &mut out.jt),
@@ -260,11 +258,6 @@ impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
                 for (v, slot) in row.iter_mut().zip(slot_row) {
                     *v = eval_slot(slot, q, p, policy, name)?;
                 }
-            }
-        }
-        if let Some(g) = &self.g {
-            for (v, slot) in out.g.iter_mut().zip(g) {
-                *v = eval_slot(slot, q, p, policy, "nd g")?;
             }
         }
         if let (Some(rot), Some(&q1)) = (&self.rotation, q.first()) {
@@ -277,52 +270,78 @@ impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
     }
 }
 
-/// Where PD+FMT's gravity term comes from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum NdGravity {
-    /// No gravity term (an arm in the horizontal plane).
-    None,
-    /// The model's exact g(q).
-    Exact,
-    /// The mapped g of the map set.
-    Mapped,
+/// The mapped gravity torques ĝ(q): one slot per joint, a [`GravityMap`] for every n-joint law
+/// (`nd::PdMbt`, `nd::FullModel`, [`PdFmt`] with [`GravityCompensation::Mapped`]).
+#[derive(Debug, Clone)]
+pub struct NdGravityMap<E, const N: usize> {
+    /// The slot of each g_i, N·m.
+    pub slots: [NdSlot<E>; N],
+    /// The no-fire policy (default in [`NdGravityMap::new`]: [`NoFirePolicy::Error`]).
+    pub policy: NoFirePolicy,
 }
 
-/// PD+FMT for N joints and a square task (Eq. 11): τ = Ĵᵀ kd σ + (B J⁻¹)^ p̈_r + g, with
-/// σ = p̃̇ + kp p̃, p̈_r = p̈_d + kp p̃̇, p and ṗ = J q̇ from the manipulator's exact kinematics
-/// (the measured-velocity reading of the other laws), g per [`NdGravity`]. It computes neither
-/// B nor J⁻¹. Default no-fire policy: [`NoFirePolicy::Error`].
+impl<E, const N: usize> NdGravityMap<E, N> {
+    /// The map of g from its N slots, no-fire policy [`NoFirePolicy::Error`].
+    ///
+    /// # Errors
+    /// [`ControlError::MapShape`] (`nd g`) for a map of the wrong shape.
+    pub fn new<R: Real>(slots: [NdSlot<E>; N]) -> Result<Self>
+    where
+        E: SugenoMap<R>,
+    {
+        for slot in &slots {
+            check_slot::<R, E, N, N>("nd g", slot)?;
+        }
+        Ok(Self {
+            slots,
+            policy: NoFirePolicy::Error,
+        })
+    }
+}
+
+impl<R: Real, E: SugenoMap<R>, const N: usize> GravityMap<R, N> for NdGravityMap<E, N> {
+    fn gravity_torque(&mut self, q: &[R; N], p_task: &[R; N]) -> Result<[R; N]> {
+        let mut g = [R::ZERO; N];
+        for (v, slot) in g.iter_mut().zip(&self.slots) {
+            *v = eval_slot(slot, q, p_task, self.policy, "nd g")?;
+        }
+        Ok(g)
+    }
+}
+
+/// PD+FMT for N joints and a square task (Eq. 11): τ = Ĵᵀ kd σ + (B J⁻¹)^ p̈_r [+ g], with
+/// σ = p̃̇ + kp p̃, p̈_r = p̈_d + kp p̃̇, p, p̃ (the manipulator's task error) and ṗ = J q̇ from
+/// the manipulator's exact kinematics (the measured-velocity reading of the other laws), g per
+/// [`GravityCompensation`] (exact, or an [`NdGravityMap`]). It computes neither B nor J⁻¹.
+/// Default no-fire policy: [`NoFirePolicy::Error`].
 #[derive(Debug, Clone)]
-pub struct PdFmtNd<R, A, E, const N: usize> {
+pub struct PdFmt<A, R, const N: usize, E, G = NoGravityMap> {
     arm: A,
     gains: Gains<R>,
     maps: NdFmtMaps<E, N, N>,
-    gravity: NdGravity,
+    gravity: GravityCompensation<G>,
     policy: NoFirePolicy,
 }
 
-impl<R: Real, A: Manipulator<R, N, N>, E: SugenoMap<R>, const N: usize> PdFmtNd<R, A, E, N> {
+impl<A, R, const N: usize, E, G> PdFmt<A, R, N, E, G>
+where
+    A: Manipulator<R, N, N>,
+    R: Real,
+    E: SugenoMap<R>,
+    G: GravityMap<R, N>,
+{
     /// The law for `arm` with `gains`, `maps` and the gravity term `gravity`.
     ///
     /// # Errors
-    /// [`ControlError::InvalidGain`]; [`NdFmtMaps::check`]'s; [`ControlError::MapShape`] for
-    /// [`NdGravity::Mapped`] without g maps.
+    /// [`ControlError::InvalidGain`]; [`NdFmtMaps::check`]'s.
     pub fn new(
         arm: A,
         gains: Gains<R>,
         maps: NdFmtMaps<E, N, N>,
-        gravity: NdGravity,
+        gravity: GravityCompensation<G>,
     ) -> Result<Self> {
         gains.validate()?;
         maps.check()?;
-        if gravity == NdGravity::Mapped && maps.g.is_none() {
-            return Err(ControlError::MapShape {
-                map: "nd g",
-                what: "maps",
-                found: 0,
-                expected: "N maps of g for mapped gravity",
-            });
-        }
         Ok(Self {
             arm,
             gains,
@@ -332,7 +351,7 @@ impl<R: Real, A: Manipulator<R, N, N>, E: SugenoMap<R>, const N: usize> PdFmtNd<
         })
     }
 
-    /// Sets the no-fire policy of every map.
+    /// Sets the no-fire policy of the Jᵀ and B J⁻¹ maps (a gravity map has its own).
     pub fn set_no_fire_policy(&mut self, policy: NoFirePolicy) {
         self.policy = policy;
     }
@@ -343,8 +362,12 @@ impl<R: Real, A: Manipulator<R, N, N>, E: SugenoMap<R>, const N: usize> PdFmtNd<
     }
 }
 
-impl<R: Real, A: Manipulator<R, N, N>, E: SugenoMap<R>, const N: usize> Controller<R, N, N>
-    for PdFmtNd<R, A, E, N>
+impl<A, R, const N: usize, E, G> Controller<R, N, N> for PdFmt<A, R, N, E, G>
+where
+    A: Manipulator<R, N, N>,
+    R: Real,
+    E: SugenoMap<R>,
+    G: GravityMap<R, N>,
 {
     fn torque(
         &mut self,
@@ -352,16 +375,7 @@ impl<R: Real, A: Manipulator<R, N, N>, E: SugenoMap<R>, const N: usize> Controll
         state: &JointState<R, N>,
         reference: &TaskReference<R, N>,
     ) -> Result<[R; N]> {
-        check_inputs(t, state, reference)?;
-        let posture = self.arm.posture(&state.q);
-        let p = self.arm.task_position(&posture);
-        let j = self.arm.task_jacobian(&posture);
-        let pd = mat_vec(&j, &state.qd);
-        // p̃ through the manipulator (planar φ wrapped, a pose's rotation error); p̃̇ = ṗ_d − J q̇.
-        let e = TrackingError {
-            p: self.arm.task_error(&posture, &reference.p, &p),
-            v: core::array::from_fn(|i| reference.v[i] - pd[i]),
-        };
+        let Tracking { posture, p, e, .. } = Tracking::new(&self.arm, t, state, reference)?;
         let Gains { kp, kd } = self.gains;
         let sigma = e.sigma(kp);
         let u: [R; N] = core::array::from_fn(|i| kd * sigma[i]);
@@ -369,17 +383,8 @@ impl<R: Real, A: Manipulator<R, N, N>, E: SugenoMap<R>, const N: usize> Controll
         let m = self.maps.mapped(&state.q, &p, self.policy)?;
         let a = mat_vec(&m.jt, &u);
         let b = mat_vec(&m.bjinv, &accel);
-        let mut tau: [R; N] = core::array::from_fn(|i| a[i] + b[i]);
-        match self.gravity {
-            NdGravity::None => {}
-            NdGravity::Exact => {
-                if self.arm.has_gravity() {
-                    let g = self.arm.gravity(&posture);
-                    tau.iter_mut().zip(g).for_each(|(t, g)| *t += g);
-                }
-            }
-            NdGravity::Mapped => tau.iter_mut().zip(m.g).for_each(|(t, g)| *t += g),
-        }
+        let tau: [R; N] = core::array::from_fn(|i| a[i] + b[i]);
+        let tau = self.gravity.add(&self.arm, &posture, &state.q, &p, tau)?;
         check_torque(tau)
     }
 }

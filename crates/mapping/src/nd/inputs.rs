@@ -14,7 +14,7 @@ use crate::nd::model::NdTask;
 /// | `Task(k)` | `x`, `y`, `z` / `phi` | m / rad | p_{k+1} |
 /// | `Radius` | `rho` | m | √(x² + y²) |
 /// | `Angle` | `theta` | rad | atan2(y, x) |
-pub use fuzzymap_control::NdInput as MapInput;
+pub use fuzzymap_control::nd::NdInput as MapInput;
 
 /// Reads an input name (`q2`, `x`, `phi`, `rho`, `theta`) for an arm of `joints` joints and
 /// `task`.

@@ -1,6 +1,6 @@
 //! A trained n-joint map set and its evaluation: the mapped Jᵀ, B J⁻¹ (and g) at a state.
 
-use fuzzymap_control::{NdFmtMaps, NdSlot};
+use fuzzymap_control::nd::{NdFmtMaps, NdGravityMap, NdSlot};
 use fuzzymap_fis::{Evaluator, FisError, NoFirePolicy, SugenoMap, MAX_GRID_INPUTS};
 use fuzzymap_real::Real;
 
@@ -157,61 +157,95 @@ impl NdMapSet {
             .collect()
     }
 
-    /// The set as the n-joint PD+FMT takes it (`fuzzymap_control::PdFmtNd`), its maps cast
-    /// to scalar `R`; N must be the set's joint count.
+    /// The element's slot for the controller, its map cast to scalar `R`.
+    fn slot<R: Real>(&self, e: &NdElementMap) -> Result<NdSlot<Evaluator<R>>> {
+        match &e.value {
+            NdElementValue::Constant(c) => Ok(NdSlot::Constant(*c)),
+            NdElementValue::Map(ev) => {
+                if e.inputs.len() > MAX_GRID_INPUTS {
+                    return Err(MappingError::Config {
+                        key: "inputs".into(),
+                        value: format!("{} inputs of {}", e.inputs.len(), e.element),
+                        expected: "at most 8 inputs per map",
+                    });
+                }
+                let map = Evaluator::new(ev.fis().cast::<R>())
+                    .map_err(|source| self.fis_error(e.element, source))?;
+                let mut inputs = [MapInput::Joint(0); MAX_GRID_INPUTS];
+                inputs[..e.inputs.len()].copy_from_slice(&e.inputs);
+                Ok(NdSlot::Map {
+                    map,
+                    inputs,
+                    count: e.inputs.len(),
+                })
+            }
+        }
+    }
+
+    /// The slots of `matrix`, row-major, as an N × C array.
+    fn slots<R: Real, const N: usize, const C: usize>(
+        &self,
+        matrix: NdMatrix,
+    ) -> Result<[[NdSlot<Evaluator<R>>; C]; N]> {
+        let maps: Vec<&NdElementMap> = self.of(matrix).collect();
+        if self.joints != N || maps.len() != N * C {
+            return Err(MappingError::Config {
+                key: "joints".into(),
+                value: format!(
+                    "{} joints, {} {} elements; asked for {N} × {C}",
+                    self.joints,
+                    maps.len(),
+                    matrix.as_str()
+                ),
+                expected: "the set's joint count (and g mapped for a gravity map)",
+            });
+        }
+        let mut slots = Vec::with_capacity(N * C);
+        for e in maps {
+            slots.push(self.slot::<R>(e)?);
+        }
+        let mut it = slots.into_iter();
+        let mut next = || it.next().unwrap_or(NdSlot::Constant(f64::NAN));
+        Ok(core::array::from_fn(|_| core::array::from_fn(|_| next())))
+    }
+
+    /// The Jᵀ and B J⁻¹ maps as the n-joint PD+FMT takes them (`fuzzymap_control::nd::PdFmt`),
+    /// cast to scalar `R`; N must be the set's joint count.
     ///
     /// # Errors
     /// [`MappingError::Config`] when N differs from the set's joints or a map has more than
     /// 8 inputs; [`MappingError::Fis`] when a cast system does not validate.
     pub fn to_fmt_maps<R: Real, const N: usize>(&self) -> Result<NdFmtMaps<Evaluator<R>, N, 3>> {
-        let expected = N * TASK_DIM * 2 + if self.maps_gravity() { N } else { 0 };
-        if self.joints != N || self.elements.len() != expected {
-            return Err(MappingError::Config {
-                key: "joints".into(),
-                value: format!(
-                    "{} joints, {} elements; asked for N = {N}",
-                    self.joints,
-                    self.elements.len()
-                ),
-                expected: "the set's joint count",
-            });
-        }
-        let mut slots = Vec::with_capacity(expected);
-        for (e, ev) in self.elements.iter().zip(self.evaluators::<R>()?) {
-            slots.push(match (ev, &e.value) {
-                (Some(map), _) => {
-                    let mut inputs = [MapInput::Joint(0); MAX_GRID_INPUTS];
-                    if e.inputs.len() > MAX_GRID_INPUTS {
-                        return Err(MappingError::Config {
-                            key: "inputs".into(),
-                            value: format!("{} inputs of {}", e.inputs.len(), e.element),
-                            expected: "at most 8 inputs per map",
-                        });
-                    }
-                    inputs[..e.inputs.len()].copy_from_slice(&e.inputs);
-                    NdSlot::Map {
-                        map,
-                        inputs,
-                        count: e.inputs.len(),
-                    }
-                }
-                (None, NdElementValue::Constant(c)) => NdSlot::Constant(*c),
-                (None, NdElementValue::Map(_)) => NdSlot::Constant(f64::NAN),
-            });
-        }
-        let mut it = slots.into_iter();
-        let mut next = || it.next().unwrap_or(NdSlot::Constant(f64::NAN));
-        let jt = core::array::from_fn(|_| core::array::from_fn(|_| next()));
-        let bjinv = core::array::from_fn(|_| core::array::from_fn(|_| next()));
-        let g = self
-            .maps_gravity()
-            .then(|| core::array::from_fn(|_| next()));
+        let (a, b) = match self.rotation {
+            Some(_) => (NdMatrix::Kt, NdMatrix::BK),
+            None => (NdMatrix::Jt, NdMatrix::BJinv),
+        };
         Ok(NdFmtMaps {
-            jt,
-            bjinv,
-            g,
+            jt: self.slots(a)?,
+            bjinv: self.slots(b)?,
             rotation: self.rotation,
         })
+    }
+
+    /// The g maps as a `GravityMap` of the n-joint laws (`GravityCompensation::Mapped`), or
+    /// `None` when g is not mapped.
+    ///
+    /// # Errors
+    /// As [`NdMapSet::to_fmt_maps`].
+    pub fn to_gravity_map<R: Real, const N: usize>(
+        &self,
+    ) -> Result<Option<NdGravityMap<Evaluator<R>, N>>> {
+        if !self.maps_gravity() {
+            return Ok(None);
+        }
+        let slots = self.slots::<R, N, 1>(NdMatrix::Gravity)?.map(|[x]| x);
+        NdGravityMap::new::<R>(slots)
+            .map(Some)
+            .map_err(|e| MappingError::Config {
+                key: "g".into(),
+                value: e.to_string(),
+                expected: "maps of one output",
+            })
     }
 
     fn fis_error(&self, element: NdElement, source: FisError) -> MappingError {

@@ -24,7 +24,7 @@ const Z_AXIS_TOLERANCE: f64 = 1e-12;
 
 /// The rotation S(q1) of the task coordinates (see the module docs):
 /// `fuzzymap_control::NdRotation`, applied by the n-joint PD+FMT.
-pub use fuzzymap_control::NdRotation as BaseRotation;
+pub use fuzzymap_control::nd::NdRotation as BaseRotation;
 
 /// The rotation of `model`'s task by its first joint: about ±z when its axis is within 1e-12
 /// of ±z, else (position task) about the axis itself.
