@@ -149,6 +149,46 @@ impl JointBox {
         product(&axes)
     }
 
+    /// The smallest box that holds every joint state of `states` (rad, e.g. a trajectory's
+    /// inverse kinematics), widened by `margin` rad on each side, with `points` training
+    /// points per joint (a joint whose range is empty is held, with 1 point).
+    ///
+    /// # Errors
+    /// [`MappingError::Config`] for no states, states of different lengths, a non-finite
+    /// value or margin, or a point count per joint missing.
+    pub fn covering(states: &[Vec<f64>], margin: f64, points: &[usize]) -> Result<JointBox> {
+        let n = points.len();
+        let bad = |value: String, expected| MappingError::Config {
+            key: "domain".into(),
+            value,
+            expected,
+        };
+        if states.is_empty() || !(margin.is_finite() && margin >= 0.0) {
+            return Err(bad(
+                format!("{} states, margin {margin}", states.len()),
+                "at least one state and a finite margin ≥ 0 rad",
+            ));
+        }
+        let mut ranges = vec![[f64::INFINITY, f64::NEG_INFINITY]; n];
+        for q in states {
+            if q.len() != n || !q.iter().all(|v| v.is_finite()) {
+                return Err(bad(
+                    format!("{q:?}"),
+                    "finite joint states with one value per point count",
+                ));
+            }
+            for (r, &v) in ranges.iter_mut().zip(q) {
+                *r = [r[0].min(v - margin), r[1].max(v + margin)];
+            }
+        }
+        let points = ranges
+            .iter()
+            .zip(points)
+            .map(|(r, &p)| if r[1] > r[0] { p } else { 1 })
+            .collect();
+        Ok(JointBox { ranges, points })
+    }
+
     /// The box with joint 1 held at 0 (where the structured factors are sampled).
     pub fn with_first_held(&self) -> JointBox {
         let mut b = self.clone();
@@ -210,6 +250,25 @@ mod tests {
         let c = b.check_grid();
         assert_eq!(c.len(), 2 * 4);
         assert_eq!(c[0], vec![0.25, 2.0, -0.75]);
+    }
+
+    #[test]
+    fn a_covering_box_holds_the_states_with_the_margin() {
+        let states = vec![vec![0.1, 1.0, 0.5], vec![-0.2, 1.4, 0.5]];
+        let b = JointBox::covering(&states, 0.1, &[3, 4, 5]).unwrap();
+        let close =
+            |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).abs() < 1e-15 && (a[1] - b[1]).abs() < 1e-15;
+        assert!(
+            close(b.ranges[0], [-0.3, 0.2])
+                && close(b.ranges[1], [0.9, 1.5])
+                && close(b.ranges[2], [0.4, 0.6])
+        );
+        assert_eq!(b.points, vec![3, 4, 5]);
+        let held = JointBox::covering(&states, 0.0, &[3, 4, 5]).unwrap();
+        assert_eq!(held.points, vec![3, 4, 1]);
+        held.validate(3, &NdBudget::default()).unwrap();
+        assert!(JointBox::covering(&[], 0.1, &[3]).is_err());
+        assert!(JointBox::covering(&states, 0.1, &[3, 4]).is_err());
     }
 
     #[test]
