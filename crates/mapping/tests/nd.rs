@@ -268,3 +268,71 @@ fn a_task_chain_is_a_mapping_model_with_the_same_terms() {
         }
     }
 }
+
+/// The full UR5 with the pose task (position and rotation vector; ω rows), 6 joints.
+fn ur5_pose() -> fuzzymap_manipulator::TaskChain<f64, 6, 6> {
+    let c = UrdfChain::<f64, 6>::from_str_named(UR5, "ur5_robot.urdf", &ChainSpec::new("tool0"))
+        .expect("UR5 reads");
+    fuzzymap_manipulator::TaskChain::new(c.chain, fuzzymap_manipulator::TaskKind::Pose)
+        .expect("square pose task")
+}
+
+#[test]
+fn the_six_joint_pose_task_factors_through_the_first_joint_too() {
+    let model = ur5_pose();
+    assert_eq!(NdModel::task(&model), NdTask::Pose);
+    for q in states(6, 30) {
+        let r = factorisation_residual(&model, &q, true).expect("regular state");
+        assert!(r < 1e-12, "at {q:?}: residual {r:e}");
+    }
+}
+
+#[test]
+fn six_joint_structured_maps_train_within_budget_and_are_costed() {
+    let model = ur5_pose();
+    let config = NdMapConfig {
+        inputs: (1..6).map(MapInput::Joint).collect(),
+        mfs: vec![2; 5],
+        mf_type: MfType::Trimf,
+        output_type: OutputType::Constant,
+        epochs: 2,
+        step_size: 0.01,
+        structured: true,
+        gravity: true,
+        prune: true,
+        domain: JointBox {
+            ranges: vec![
+                [-0.3, 0.3],
+                [-1.6, -1.2],
+                [1.0, 1.4],
+                [-1.7, -1.3],
+                [1.0, 1.4],
+                [-0.2, 0.2],
+            ],
+            points: vec![2, 3, 3, 3, 3, 3],
+        },
+        budget: NdBudget::default(),
+    };
+    let t = train_nd_maps(&model, &config, &[], &()).expect("trains");
+    assert_eq!(t.elements.len(), 36 + 36 + 6);
+    assert!(t.factorisation_residual.unwrap() < 1e-12);
+    assert_eq!(t.gravity_q1_residual, Some(0.0));
+    // Each trained map has at most 2⁵ = 32 rules; pruning leaves some with fewer inputs.
+    assert!(t.elements.iter().all(|e| e.cost.rules <= 32));
+    assert!(t.step_cost.flops > 0 && t.margins.len() == 2);
+    // The bigger task costs more than the 3-joint one.
+    assert!(t.step_cost.params > trained(true).step_cost.params);
+    let maps = t
+        .maps
+        .to_fmt_maps::<f64, 6>()
+        .expect("6 × 6 controller maps");
+    assert!(maps.rotation.is_some());
+    assert!(t.maps.to_fmt_maps::<f64, 3>().is_err());
+    // A bigger grid partition is refused before training.
+    let mut big = config.clone();
+    big.mfs = vec![6; 5];
+    assert!(matches!(
+        train_nd_maps(&model, &big, &[], &()),
+        Err(MappingError::Budget { value: 7776, .. })
+    ));
+}

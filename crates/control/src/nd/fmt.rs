@@ -74,10 +74,18 @@ impl NdRotation {
         }
     }
 
-    /// row ← (S row)ᵀ for one row (x, y, z) of Kᵀ or B K⁻¹, given (s, c) from
-    /// [`NdRotation::sin_cos`]: 4 multiplications and 2 additions about ±z.
+    /// row ← (S row)ᵀ for one row of Kᵀ or B K⁻¹, every 3-block (x, y, z) of it (the pose's
+    /// linear and angular parts turn alike; the planar task's (x, y, φ) turns in x, y), given
+    /// (s, c) from [`NdRotation::sin_cos`]: 4 multiplications and 2 additions per block about ±z.
     #[inline]
-    pub fn rotate_row<R: Real>(&self, (s, c): (R, R), row: &mut [R]) {
+    pub fn rotate_row<R: Real>(&self, sc: (R, R), row: &mut [R]) {
+        for block in row.chunks_exact_mut(3) {
+            self.rotate_block(sc, block);
+        }
+    }
+
+    #[inline]
+    fn rotate_block<R: Real>(&self, (s, c): (R, R), row: &mut [R]) {
         match *self {
             NdRotation::AboutZ { .. } => {
                 let (x, y) = (row[0], row[1]);
@@ -207,7 +215,7 @@ fn check_slot<R: Real, E: SugenoMap<R>, const N: usize, const M: usize>(
 
 impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
     /// Checks every map's shape: one output, `count` inputs (≤ 8), inputs within q and p;
-    /// a rotation needs M = 3.
+    /// a rotation needs M = 3 or 6.
     ///
     /// # Errors
     /// [`ControlError::MapShape`] naming the matrix (`nd jt`, `nd bjinv`).
@@ -215,12 +223,12 @@ impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
     where
         E: SugenoMap<R>,
     {
-        if self.rotation.is_some() && M != 3 {
+        if self.rotation.is_some() && M % 3 != 0 {
             return Err(ControlError::MapShape {
                 map: "nd rotation",
                 what: "task coordinates",
                 found: M,
-                expected: "3",
+                expected: "3 or 6",
             });
         }
         let jt = self.jt.iter().flatten().map(|s| ("nd jt", s));

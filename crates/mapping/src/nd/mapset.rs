@@ -37,7 +37,7 @@ pub struct NdElementMap {
 pub struct NdMapSet {
     /// Joints N.
     pub joints: usize,
-    /// The task (M = 3 coordinates).
+    /// The task (M = 3 or 6 coordinates).
     pub task: NdTask,
     /// `Some` for structured maps: the exact rotation by q1.
     pub rotation: Option<BaseRotation>,
@@ -57,9 +57,6 @@ pub struct NdMapped<R> {
     /// Maps where no rule fired (the MF midpoint was used).
     pub no_fire: usize,
 }
-
-/// Task coordinates of every task (M).
-pub(crate) const TASK_DIM: usize = 3;
 
 impl NdMapSet {
     /// The element maps of `matrix`.
@@ -96,8 +93,8 @@ impl NdMapSet {
         }
         let n = self.joints;
         let mut out = NdMapped {
-            jt: Vec::with_capacity(n * TASK_DIM),
-            bjinv: Vec::with_capacity(n * TASK_DIM),
+            jt: Vec::with_capacity(n * self.task.dimension()),
+            bjinv: Vec::with_capacity(n * self.task.dimension()),
             g: Vec::with_capacity(n),
             no_fire: 0,
         };
@@ -210,12 +207,12 @@ impl NdMapSet {
     }
 
     /// The Jᵀ and B J⁻¹ maps as the n-joint PD+FMT takes them (`fuzzymap_control::nd::PdFmt`),
-    /// cast to scalar `R`; N must be the set's joint count.
+    /// cast to scalar `R`; N must be the set's joint count and task dimension (square task).
     ///
     /// # Errors
     /// [`MappingError::Config`] when N differs from the set's joints or a map has more than
     /// 8 inputs; [`MappingError::Fis`] when a cast system does not validate.
-    pub fn to_fmt_maps<R: Real, const N: usize>(&self) -> Result<NdFmtMaps<Evaluator<R>, N, 3>> {
+    pub fn to_fmt_maps<R: Real, const N: usize>(&self) -> Result<NdFmtMaps<Evaluator<R>, N, N>> {
         let (a, b) = match self.rotation {
             Some(_) => (NdMatrix::Kt, NdMatrix::BK),
             None => (NdMatrix::Jt, NdMatrix::BJinv),

@@ -16,6 +16,9 @@ pub enum NdTask {
     /// (x, y, φ) of a planar arm: the tool origin's x, y (m) and φ = atan2(R₁₀, R₀₀) (rad);
     /// J = rows vx, vy, ωz.
     Planar,
+    /// (x, y, z, rx, ry, rz): position and rotation vector of the tool (a `TaskChain`'s pose
+    /// task, whose velocity coordinates of the orientation are ω); J = the 6 × N tool Jacobian.
+    Pose,
 }
 
 impl TryFrom<TaskKind> for NdTask {
@@ -24,43 +27,53 @@ impl TryFrom<TaskKind> for NdTask {
     /// The mapping task of a `TaskChain`'s task (`Position`, `Planar`).
     ///
     /// # Errors
-    /// [`MappingError::Config`] for the 6-coordinate pose task (not mapped yet).
+    /// [`MappingError::Config`] for a task kind this crate does not know.
     fn try_from(kind: TaskKind) -> Result<Self> {
         match kind {
             TaskKind::Position => Ok(NdTask::Position),
             TaskKind::Planar => Ok(NdTask::Planar),
+            TaskKind::Pose => Ok(NdTask::Pose),
             other => Err(MappingError::Config {
                 key: "task".into(),
                 value: other.name().to_string(),
-                expected: "position or planar (the n-joint maps take 3 task coordinates)",
+                expected: "position, planar or pose",
             }),
         }
     }
 }
 
 impl NdTask {
-    /// The task coordinates' names, in order (`x y z` or `x y phi`).
-    pub fn coordinate_names(self) -> [&'static str; 3] {
+    /// The task coordinates' names, in order (`x y z`, `x y phi` or `x y z rx ry rz`).
+    pub fn coordinate_names(self) -> &'static [&'static str] {
         match self {
-            NdTask::Position => ["x", "y", "z"],
-            NdTask::Planar => ["x", "y", "phi"],
+            NdTask::Position => &["x", "y", "z"],
+            NdTask::Planar => &["x", "y", "phi"],
+            NdTask::Pose => &["x", "y", "z", "rx", "ry", "rz"],
         }
+    }
+
+    /// The task dimension M (3 or 6).
+    pub fn dimension(self) -> usize {
+        self.coordinate_names().len()
     }
 
     /// The rows of the 6 × N tool Jacobian that make the task Jacobian.
-    pub(crate) fn jacobian_rows(self) -> [usize; 3] {
+    pub(crate) fn jacobian_rows(self) -> &'static [usize] {
         match self {
-            NdTask::Position => [0, 1, 2],
-            NdTask::Planar => [0, 1, 5],
+            NdTask::Position => &[0, 1, 2],
+            NdTask::Planar => &[0, 1, 5],
+            NdTask::Pose => &[0, 1, 2, 3, 4, 5],
         }
     }
 
-    /// The task position of a tool placement.
-    pub(crate) fn position(self, tool: &Placement<f64>) -> [f64; 3] {
+    /// The task position of a tool placement (position and planar tasks; `None` for the pose,
+    /// whose rotation vector `fuzzymap_manipulator::TaskChain` computes).
+    pub(crate) fn position(self, tool: &Placement<f64>) -> Option<Vec<f64>> {
         let [x, y, z] = tool.translation;
         match self {
-            NdTask::Position => [x, y, z],
-            NdTask::Planar => [x, y, tool.rotation[1][0].atan2(tool.rotation[0][0])],
+            NdTask::Position => Some(vec![x, y, z]),
+            NdTask::Planar => Some(vec![x, y, tool.rotation[1][0].atan2(tool.rotation[0][0])]),
+            NdTask::Pose => None,
         }
     }
 }
@@ -131,13 +144,14 @@ impl<const N: usize> ChainModel<N> {
     /// The model of `chain` with `task`.
     ///
     /// # Errors
-    /// [`MappingError::Config`] unless N = 3 (the tasks have three coordinates and PD+FMT needs
-    /// a square Jacobian; no null-space term is implemented).
+    /// [`MappingError::Config`] for the pose task (use a `TaskChain`, which computes the
+    /// rotation vector) or unless N = 3 (B J⁻¹ needs a square Jacobian; no null-space term is
+    /// implemented).
     pub fn new(chain: Chain<f64, N>, task: NdTask) -> Result<Self> {
-        if N != 3 {
+        if N != 3 || task == NdTask::Pose {
             return Err(MappingError::Config {
                 key: "task".into(),
-                value: format!("{N} joints for a 3-coordinate task"),
+                value: format!("{N} joints for the {task:?} task"),
                 expected: "as many joints as task coordinates (3): B J⁻¹ needs a square task \
                            Jacobian; no null-space term is implemented",
             });
@@ -170,6 +184,14 @@ impl<const N: usize> NdModel for ChainModel<N> {
             expected: "one value per moving joint",
         })?;
         let (tool, j6) = self.chain.forward_kinematics_and_jacobian(&q);
+        let p = self
+            .task
+            .position(&tool)
+            .ok_or_else(|| MappingError::Config {
+                key: "task".into(),
+                value: "pose".into(),
+                expected: "position or planar for a ChainModel (a TaskChain maps the pose)",
+            })?;
         let rows = self.task.jacobian_rows();
         let m = rows.len();
         let j = DMatrix::from_fn(m, N, |r, c| j6[rows[r]][c]);
@@ -179,7 +201,7 @@ impl<const N: usize> NdModel for ChainModel<N> {
         let g = self.chain.gravity_torque(&q);
         Ok(NdExact {
             q: q.to_vec(),
-            p: self.task.position(&tool).to_vec(),
+            p,
             jt: j.transpose(),
             bjinv,
             g: DVector::from_column_slice(&g),
@@ -217,9 +239,10 @@ fn bjinv(q: &[f64], j: DMatrix<f64>, b: DMatrix<f64>) -> Result<DMatrix<f64>> {
     Ok(b * jinv)
 }
 
-/// The experiments' arm model: a `TaskChain` with a 3-coordinate task (position or planar)
-/// and N = 3 joints, its terms through the `Manipulator` trait (the laws' own kinematics).
-impl<const N: usize> NdModel for TaskChain<f64, N, 3> {
+/// The experiments' arm model: a `TaskChain` with a square task (position or planar with
+/// N = M = 3, the pose with N = M = 6), its terms through the `Manipulator` trait (the laws'
+/// own kinematics).
+impl<const N: usize, const M: usize> NdModel for TaskChain<f64, N, M> {
     fn joints(&self) -> usize {
         N
     }
@@ -246,7 +269,7 @@ impl<const N: usize> NdModel for TaskChain<f64, N, 3> {
         let j = self.task_jacobian(&posture);
         let b = self.mass_matrix(&posture);
         let g = Manipulator::gravity(self, &posture);
-        let jm = DMatrix::from_fn(3, N, |r, c| j[r][c]);
+        let jm = DMatrix::from_fn(M, N, |r, c| j[r][c]);
         Ok(NdExact {
             q: q.to_vec(),
             p: self.task_position(&posture).to_vec(),

@@ -10,7 +10,7 @@ use nalgebra::DMatrix;
 use crate::cost::MapCost;
 use crate::error::{MappingError, Result};
 use crate::nd::element::{NdElement, NdMatrix};
-use crate::nd::mapset::{NdElementValue, NdMapSet, TASK_DIM};
+use crate::nd::mapset::{NdElementValue, NdMapSet};
 use crate::nd::model::NdExact;
 use crate::nd::train::NdTrainingSummary;
 
@@ -114,8 +114,8 @@ pub fn nd_matrix_errors(
     points: &[NdExact],
 ) -> Result<BTreeMap<NdElement, NdErrorStats>> {
     let n = set.joints;
-    let mut elements = NdElement::all(NdMatrix::Jt, n, TASK_DIM);
-    elements.extend(NdElement::all(NdMatrix::BJinv, n, TASK_DIM));
+    let mut elements = NdElement::all(NdMatrix::Jt, n, set.task.dimension());
+    elements.extend(NdElement::all(NdMatrix::BJinv, n, set.task.dimension()));
     if set.maps_gravity() {
         elements.extend(NdElement::all(NdMatrix::Gravity, n, 1));
     }

@@ -42,7 +42,7 @@ pub fn base_rotation(model: &dyn NdModel) -> Result<BaseRotation> {
         return Ok(BaseRotation::AboutZ { sign: z.signum() });
     }
     match model.task() {
-        NdTask::Position => Ok(BaseRotation::Axis { axis: a.axis }),
+        NdTask::Position | NdTask::Pose => Ok(BaseRotation::Axis { axis: a.axis }),
         NdTask::Planar => Err(MappingError::Structure {
             reason: format!(
                 "joint 1's axis is ({x}, {y}, {z}) in the base frame; the planar task \
@@ -52,12 +52,13 @@ pub fn base_rotation(model: &dyn NdModel) -> Result<BaseRotation> {
     }
 }
 
-/// A ← A S(q1)ᵀ for N × 3 row-major matrices (each row v becomes (S v)ᵀ), one `sin_cos`.
+/// A ← A S(q1)ᵀ for N × M row-major matrices, M = 3 or 6 (each 3-block v of a row becomes
+/// (S v)ᵀ: the pose's linear and angular parts turn alike), one `sin_cos`.
 pub(crate) fn rotate_rows<R: Real>(rot: &BaseRotation, q1: R, matrices: [&mut [R]; 2]) {
     let sc = rot.sin_cos(q1);
     for a in matrices {
-        for row in a.chunks_exact_mut(3) {
-            rot.rotate_row(sc, row);
+        for block in a.chunks_exact_mut(3) {
+            rot.rotate_row(sc, block);
         }
     }
 }

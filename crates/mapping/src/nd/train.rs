@@ -11,7 +11,7 @@ use crate::nd::domain::JointBox;
 use crate::nd::element::{NdElement, NdMatrix};
 use crate::nd::inputs::input_name;
 use crate::nd::inputs::MapInput;
-use crate::nd::mapset::{NdElementMap, NdElementValue, NdMapSet, TASK_DIM};
+use crate::nd::mapset::{NdElementMap, NdElementValue, NdMapSet};
 use crate::nd::model::{NdExact, NdModel, NdTask};
 use crate::nd::structure::base_rotation;
 
@@ -55,14 +55,19 @@ pub(crate) fn exact_grid(model: &dyn NdModel, grid: &[Vec<f64>]) -> Result<Vec<N
 }
 
 /// The elements a set maps, row-major: Jᵀ, B J⁻¹ (or Kᵀ, B K⁻¹), then g.
-pub(crate) fn set_elements(joints: usize, structured: bool, gravity: bool) -> Vec<NdElement> {
+pub(crate) fn set_elements(
+    joints: usize,
+    m: usize,
+    structured: bool,
+    gravity: bool,
+) -> Vec<NdElement> {
     let (a, b) = if structured {
         (NdMatrix::Kt, NdMatrix::BK)
     } else {
         (NdMatrix::Jt, NdMatrix::BJinv)
     };
-    let mut v = NdElement::all(a, joints, TASK_DIM);
-    v.extend(NdElement::all(b, joints, TASK_DIM));
+    let mut v = NdElement::all(a, joints, m);
+    v.extend(NdElement::all(b, joints, m));
     if gravity {
         v.extend(NdElement::all(NdMatrix::Gravity, joints, 1));
     }
@@ -236,7 +241,12 @@ pub fn train_nd_set(
     };
     let trn = exact_grid(model, &domain.train_grid())?;
     let chk = exact_grid(model, &domain.check_grid())?;
-    let elements = set_elements(n, config.structured, config.gravity);
+    let elements = set_elements(
+        n,
+        model.task().dimension(),
+        config.structured,
+        config.gravity,
+    );
     let jobs = plan(config, model.task(), &domain, &elements, &trn);
     progress.on_start(jobs.iter().filter(|j| j.constant.is_none()).count());
     let trained: Vec<(NdElementMap, NdTrainingSummary)> = jobs
