@@ -7,5 +7,6 @@ mod errors;
 mod fmt_maps;
 mod laws;
 mod nd_bits;
+mod nd_chain;
 mod nd_fmt;
 mod tracking;

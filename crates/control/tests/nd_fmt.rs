@@ -5,7 +5,7 @@
 //! allocates nothing; the UR5's mapped g (a `GravityMap`) is within its stated error.
 
 use fuzzymap_chain::{ChainSpec, UrdfChain};
-use fuzzymap_control::nd::{GravityCompensation, NoGravityMap, PdFmt};
+use fuzzymap_control::nd::{MappedGravity, PdFmt};
 use fuzzymap_control::{Controller, Gains, JointState, NoFirePolicy, TaskReference};
 use fuzzymap_manipulator::{Manipulator, TaskChain, TaskKind};
 use fuzzymap_mapping::nd::{
@@ -111,13 +111,7 @@ fn torque_is_pd_mbt_within_the_stated_map_errors() {
         kp: 100.0,
         kd: 200.0,
     };
-    let mut law = PdFmt::new(
-        arm.clone(),
-        gains,
-        t.maps.to_fmt_maps::<f64, 3>().unwrap(),
-        GravityCompensation::<NoGravityMap>::None,
-    )
-    .unwrap();
+    let mut law = PdFmt::new(arm.clone(), gains, t.maps.to_fmt_maps::<f64, 3>().unwrap()).unwrap();
     let err = |m: NdMatrix, i: usize, k: usize| {
         t.errors
             .iter()
@@ -176,7 +170,6 @@ fn one_step_allocates_nothing_and_a_state_outside_the_maps_is_an_error() {
             kd: 200.0,
         },
         t.maps.to_fmt_maps::<f64, 3>().unwrap(),
-        GravityCompensation::<NoGravityMap>::None,
     )
     .unwrap();
     let state = JointState {
@@ -240,20 +233,9 @@ fn mapped_gravity_of_the_ur5_is_within_its_stated_error_and_adds_to_the_torque()
         kd: 200.0,
     };
     let maps = || t.maps.to_fmt_maps::<f64, 3>().unwrap();
-    let mut with_g = PdFmt::new(
-        arm.clone(),
-        gains,
-        maps(),
-        GravityCompensation::Mapped(g_map.clone()),
-    )
-    .unwrap();
-    let mut without = PdFmt::new(
-        arm.clone(),
-        gains,
-        maps(),
-        GravityCompensation::<NoGravityMap>::None,
-    )
-    .unwrap();
+    let mut with_g =
+        PdFmt::with_gravity(arm.clone(), gains, maps(), MappedGravity(g_map.clone())).unwrap();
+    let mut without = PdFmt::new(arm.clone(), gains, maps()).unwrap();
     for q in [[-0.2, -1.5, 1.0], [0.3, -1.1, 1.5], [0.0, -1.7, 0.8]] {
         let posture = arm.posture(&q);
         let p = arm.task_position(&posture);

@@ -8,7 +8,7 @@ use fuzzymap_fis::{NoFirePolicy, SugenoMap, MAX_GRID_INPUTS};
 use fuzzymap_manipulator::{mat_vec, Manipulator};
 use fuzzymap_real::Real;
 
-use super::{GravityCompensation, GravityMap, NoGravityMap, Tracking};
+use super::{ExactGravity, GravityMap, GravityTerm, NoGravity, Tracking};
 
 use crate::error::{ControlError, Result};
 use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
@@ -279,7 +279,8 @@ impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
 }
 
 /// The mapped gravity torques ĝ(q): one slot per joint, a [`GravityMap`] for every n-joint law
-/// (`nd::PdMbt`, `nd::FullModel`, [`PdFmt`] with [`GravityCompensation::Mapped`]).
+/// (`nd::PdMbt`, `nd::FullModel`, [`PdFmt`] with `MappedGravity(map)` or
+/// `GravityCompensation::Mapped(map)`).
 #[derive(Debug, Clone)]
 pub struct NdGravityMap<E, const N: usize> {
     /// The slot of each g_i, N·m.
@@ -320,15 +321,38 @@ impl<R: Real, E: SugenoMap<R>, const N: usize> GravityMap<R, N> for NdGravityMap
 /// PD+FMT for N joints and a square task (Eq. 11): τ = Ĵᵀ kd σ + (B J⁻¹)^ p̈_r [+ g], with
 /// σ = p̃̇ + kp p̃, p̈_r = p̈_d + kp p̃̇, p, p̃ (the manipulator's task error) and ṗ = J q̇ from
 /// the manipulator's exact kinematics (the measured-velocity reading of the other laws), g per
-/// [`GravityCompensation`] (exact, or an [`NdGravityMap`]). It computes neither B nor J⁻¹.
+/// the [`GravityTerm`] `G` (`NoGravity`, `ExactGravity`, `MappedGravity(NdGravityMap)`, or the
+/// run-time `GravityCompensation`). It computes neither B nor J⁻¹.
 /// Default no-fire policy: [`NoFirePolicy::Error`].
 #[derive(Debug, Clone)]
-pub struct PdFmt<A, R, const N: usize, E, G = NoGravityMap> {
+pub struct PdFmt<A, R, const N: usize, E, G = NoGravity> {
     arm: A,
     gains: Gains<R>,
     maps: NdFmtMaps<E, N, N>,
-    gravity: GravityCompensation<G>,
+    gravity: G,
     policy: NoFirePolicy,
+}
+
+impl<A: Manipulator<R, N, N>, R: Real, const N: usize, E: SugenoMap<R>> PdFmt<A, R, N, E> {
+    /// The law for `arm` with `gains` and `maps`, no gravity term ([`NoGravity`]).
+    ///
+    /// # Errors
+    /// As [`PdFmt::with_gravity`].
+    pub fn new(arm: A, gains: Gains<R>, maps: NdFmtMaps<E, N, N>) -> Result<Self> {
+        Self::with_gravity(arm, gains, maps, NoGravity)
+    }
+}
+
+impl<A: Manipulator<R, N, N>, R: Real, const N: usize, E: SugenoMap<R>>
+    PdFmt<A, R, N, E, ExactGravity>
+{
+    /// The law plus the model's exact g(q) ([`ExactGravity`]).
+    ///
+    /// # Errors
+    /// As [`PdFmt::with_gravity`].
+    pub fn with_exact_gravity(arm: A, gains: Gains<R>, maps: NdFmtMaps<E, N, N>) -> Result<Self> {
+        Self::with_gravity(arm, gains, maps, ExactGravity)
+    }
 }
 
 impl<A, R, const N: usize, E, G> PdFmt<A, R, N, E, G>
@@ -336,17 +360,18 @@ where
     A: Manipulator<R, N, N>,
     R: Real,
     E: SugenoMap<R>,
-    G: GravityMap<R, N>,
+    G: GravityTerm<R, N>,
 {
-    /// The law for `arm` with `gains`, `maps` and the gravity term `gravity`.
+    /// The law for `arm` with `gains`, `maps` and the gravity term `gravity` (e.g.
+    /// `MappedGravity(NdGravityMap)`).
     ///
     /// # Errors
     /// [`ControlError::InvalidGain`]; [`NdFmtMaps::check`]'s.
-    pub fn new(
+    pub fn with_gravity(
         arm: A,
         gains: Gains<R>,
         maps: NdFmtMaps<E, N, N>,
-        gravity: GravityCompensation<G>,
+        gravity: G,
     ) -> Result<Self> {
         gains.validate()?;
         maps.check()?;
@@ -375,7 +400,7 @@ where
     A: Manipulator<R, N, N>,
     R: Real,
     E: SugenoMap<R>,
-    G: GravityMap<R, N>,
+    G: GravityTerm<R, N>,
 {
     fn torque(
         &mut self,
