@@ -167,6 +167,18 @@ fn planar3_maps_reproduce_exact_values_within_their_stated_error() {
     );
     assert_eq!(t.trajectory_margins.len(), 2);
     assert!(t.factorisation_residual.unwrap() < 1e-12);
+    let j = t.to_json();
+    assert_eq!(j["elements"]["kt_13"]["constant"], 1.0);
+    assert_eq!(
+        j["elements"]["kt_11"]["inputs"],
+        serde_json::json!(["q2", "q3"])
+    );
+    assert_eq!(
+        j["errors"]["jt_13"]["max_rel_error"],
+        serde_json::Value::Null
+    );
+    assert_eq!(j["margins"]["bjinv"]["holds"], true);
+    assert_eq!(j["step_cost"]["flops"], t.step_cost.flops);
 }
 
 #[test]

@@ -12,6 +12,7 @@ mod config;
 mod domain;
 mod element;
 mod inputs;
+mod json;
 mod mapset;
 mod model;
 mod report;
