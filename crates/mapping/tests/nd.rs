@@ -241,6 +241,12 @@ fn sizes_above_the_budget_are_refused_before_training() {
             ..
         })
     ));
+    let mut c = config(false);
+    c.inputs[0] = MapInput::Task(3);
+    assert!(matches!(
+        train_nd_maps(&model, &c, &[], &()),
+        Err(MappingError::Config { .. })
+    ));
     let mut c = config(true);
     c.inputs[0] = MapInput::Joint(0);
     assert!(matches!(

@@ -230,6 +230,18 @@ pub fn train_nd_set(
 ) -> Result<(NdMapSet, Vec<NdTrainingSummary>)> {
     let n = model.joints();
     config.validate(n)?;
+    let m = model.task().dimension();
+    if let Some(i) = config
+        .inputs
+        .iter()
+        .find(|i| matches!(i, MapInput::Task(k) if *k >= m))
+    {
+        return Err(MappingError::Config {
+            key: "inputs".into(),
+            value: format!("{i:?}"),
+            expected: "a coordinate of the arm's task",
+        });
+    }
     let rotation = config
         .structured
         .then(|| base_rotation(model))
