@@ -3,10 +3,12 @@
 //! model's exact g, or a map). For the SCARA (`fuzzymap_arm::Arm`, N = 2) they give the bits
 //! of [`crate::Pd`], [`crate::PdMbt`] and [`crate::FullModel`] (which delegate to them).
 
+mod fmt;
 mod full;
 mod mbt;
 mod pd;
 
+pub use fmt::{NdFmtMaps, NdGravityMap, NdInput, NdMappedTerms, NdRotation, NdSlot, PdFmt};
 pub use full::FullModel;
 pub use mbt::PdMbt;
 pub use pd::Pd;
