@@ -5,6 +5,7 @@
 mod context;
 mod maps;
 mod nd;
+mod nd_fmt;
 mod output;
 mod progress;
 mod runs;

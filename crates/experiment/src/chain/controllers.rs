@@ -20,6 +20,8 @@ pub enum NdControllerId {
     Mbt,
     /// The complete model-based law (Slotine–Li form) plus the exact g(q).
     Full,
+    /// PD+FMT (Eq. 11): maps of Jᵀ and B J⁻¹, and of g where gravity does work.
+    Fmt,
 }
 
 /// A controller's table row.
@@ -47,7 +49,7 @@ impl NdControllerInfo {
 }
 
 /// Every n-joint controller, in report order.
-pub const ND_CONTROLLERS: [NdControllerInfo; 4] = [
+pub const ND_CONTROLLERS: [NdControllerInfo; 5] = [
     NdControllerInfo {
         id: NdControllerId::Pd,
         key: "pd",
@@ -72,6 +74,12 @@ pub const ND_CONTROLLERS: [NdControllerInfo; 4] = [
         label: "full model + exact g",
         label_no_gravity: "full model",
     },
+    NdControllerInfo {
+        id: NdControllerId::Fmt,
+        key: "fmt",
+        label: "PD+FMT (maps of Jᵀ, B J⁻¹, g)",
+        label_no_gravity: "PD+FMT (maps of Jᵀ, B J⁻¹)",
+    },
 ];
 
 impl NdControllerId {
@@ -82,6 +90,7 @@ impl NdControllerId {
             NdControllerId::MbtNoGravity => &ND_CONTROLLERS[1],
             NdControllerId::Mbt => &ND_CONTROLLERS[2],
             NdControllerId::Full => &ND_CONTROLLERS[3],
+            NdControllerId::Fmt => &ND_CONTROLLERS[4],
         }
     }
 }

@@ -79,10 +79,19 @@ fn run_n<const N: usize>(exp: &ChainExperiment, out: &Path, print: bool) -> Resu
         position_coordinates: position_coordinates(exp.task),
         exclude_start_s: EXCLUDE_START_S,
     };
-    let sim = NdSimulator::new(model, config)?;
+    let sim = NdSimulator::new(model.clone(), config)?;
     let coordinates = exp.task.coordinate_names();
-    let controllers = exp.controllers::<N>()?;
+    let mut controllers = exp.controllers::<N>()?;
     let gravity = exp.gravity_acts::<N>()?;
+    let states = path_states(&model, &*trajectory, &start.q, exp.sim.duration_s)?;
+    let mut facts_fmt = Vec::new();
+    match super::nd_fmt::pd_fmt(exp, &model, &states, gravity) {
+        Ok((law, facts)) => {
+            controllers.push((NdControllerId::Fmt, law));
+            facts_fmt = facts;
+        }
+        Err(e) => facts_fmt.push(format!("PD+FMT not simulated: its maps failed: {e}.")),
+    }
     let traj: &(dyn TaskTrajectory<N> + Send + Sync) = &*trajectory;
     let done: Vec<Done<N>> = std::thread::scope(|scope| {
         let handles: Vec<_> = controllers
@@ -113,13 +122,34 @@ fn run_n<const N: usize>(exp: &ChainExperiment, out: &Path, print: bool) -> Resu
             })
             .collect::<Result<Vec<_>>>()
     })?;
-    let report = render_nd(&report_data(exp, &conditioning, &start.q, &done))?;
+    let mut data = report_data(exp, &conditioning, &start.q, &done);
+    data.notes = facts_fmt;
+    let report = render_nd(&data)?;
     let summary = summary(exp, &conditioning, &start, &done);
     write(out_dir, &summary, &done, &report)?;
     if print {
         print_results(exp, &conditioning, &report, out)?;
     }
     Ok(summary)
+}
+
+/// The joint states along the path every 50 ms, by inverse kinematics from `q0` (the training
+/// box of PD+FMT's maps covers them).
+fn path_states<const N: usize>(
+    model: &fuzzymap_manipulator::TaskChain<f64, N, N>,
+    trajectory: &(dyn TaskTrajectory<N> + Send + Sync),
+    q0: &[f64; N],
+    duration: f64,
+) -> Result<Vec<Vec<f64>>> {
+    let steps = (duration / 0.05).round() as usize;
+    let mut q = *q0;
+    let mut out = Vec::with_capacity(steps + 1);
+    for k in 0..=steps {
+        let t = (k as f64 * 0.05).min(duration);
+        q = fuzzymap_sim::inverse_kinematics(model, &trajectory.point(t).p, &q, t)?;
+        out.push(q.to_vec());
+    }
+    Ok(out)
 }
 
 fn conditioning_facts(exp: &ChainExperiment, c: &PathConditioning, q0: &[f64]) -> Vec<String> {
@@ -211,11 +241,7 @@ fn report_data<const N: usize>(
         position_coordinates: position_coordinates(exp.task),
         facts: conditioning_facts(exp, c, q0),
         runs,
-        notes: vec![
-            "PD+FMT for n joints is not simulated here: its maps (issue 14 item 4) are not yet \
-             wired into this experiment path."
-                .into(),
-        ],
+        notes: Vec::new(),
     }
 }
 

@@ -1,0 +1,110 @@
+//! PD+FMT on an n-joint arm (issue 14 item 4, from the `ndmaps` work): the maps of Jᵀ and
+//! B J⁻¹ (and of g where gravity does work) trained over the joint box that covers the path,
+//! structured by the rotation about the base's vertical axis when the arm has one.
+//!
+//! Fixed settings (not yet read from the experiment's `[mapping]` table): inputs q2 … qN
+//! (structured) or q1 … qN (plain, when the first axis is not vertical), 3 triangular MFs per
+//! input, linear consequents, 20 epochs, step 0.01, the box around the path's joint states
+//! ± 0.1 rad with 7 points per joint.
+
+use fuzzymap_control::nd::{MappedGravity, PdFmt};
+use fuzzymap_experiment::chain::{BoxedController, ChainExperiment};
+use fuzzymap_manipulator::TaskChain;
+use fuzzymap_mapping::nd::{train_nd_maps, JointBox, MapInput, NdBudget, NdMapConfig, NdMatrix};
+use fuzzymap_mapping::{MfType, OutputType};
+
+/// Margin of the training box around the path's joint states, rad.
+const BOX_MARGIN_RAD: f64 = 0.1;
+/// Training points per joint.
+const POINTS_PER_JOINT: usize = 7;
+
+fn config(n: usize, structured: bool, gravity: bool, domain: JointBox) -> NdMapConfig {
+    let first = usize::from(structured);
+    NdMapConfig {
+        inputs: (first..n).map(MapInput::Joint).collect(),
+        mfs: vec![3; n - first],
+        mf_type: MfType::Trimf,
+        output_type: OutputType::Linear,
+        epochs: 20,
+        step_size: 0.01,
+        structured,
+        gravity,
+        prune: true,
+        domain,
+        budget: NdBudget::default(),
+    }
+}
+
+/// The trained PD+FMT and sentences for the report (what was trained, its errors and §4's
+/// margins over the box), or why it could not be built.
+pub(super) fn pd_fmt<const N: usize>(
+    exp: &ChainExperiment,
+    model: &TaskChain<f64, N, N>,
+    path_states: &[Vec<f64>],
+    gravity: bool,
+) -> Result<(BoxedController<N>, Vec<String>), String> {
+    let domain = JointBox::covering(path_states, BOX_MARGIN_RAD, &[POINTS_PER_JOINT; N])
+        .map_err(|e| e.to_string())?;
+    let (trained, structured) = match train_nd_maps(
+        model,
+        &config(N, true, gravity, domain.clone()),
+        path_states,
+        &(),
+    ) {
+        Ok(t) => (t, true),
+        Err(_) => (
+            train_nd_maps(model, &config(N, false, gravity, domain), path_states, &())
+                .map_err(|e| e.to_string())?,
+            false,
+        ),
+    };
+    let maps = trained
+        .maps
+        .to_fmt_maps::<f64, N>()
+        .map_err(|e| e.to_string())?;
+    let gains = exp.gains.fmt;
+    let law: BoxedController<N> = match trained
+        .maps
+        .to_gravity_map::<f64, N>()
+        .map_err(|e| e.to_string())?
+    {
+        Some(g) => Box::new(
+            PdFmt::with_gravity(model.clone(), gains, maps, MappedGravity(g))
+                .map_err(|e| e.to_string())?,
+        ),
+        None => Box::new(PdFmt::new(model.clone(), gains, maps).map_err(|e| e.to_string())?),
+    };
+    let worst = |m: &[NdMatrix]| {
+        trained
+            .errors
+            .iter()
+            .filter(|(e, _)| m.contains(&e.matrix))
+            .map(|(_, s)| s.max_rel_error)
+            .filter(|v| v.is_finite())
+            .fold(0.0, f64::max)
+    };
+    let s = &trained.step_cost;
+    let margins: Vec<String> = trained
+        .margins
+        .iter()
+        .map(|m| format!("{:?} {:.4}", m.matrix, m.min_eig))
+        .collect();
+    let facts = vec![
+        format!(
+            "PD+FMT: {} maps ({}; 3 trimf per input, linear consequents, 20 epochs) over the \
+             joint box around the path ± {BOX_MARGIN_RAD} rad, {POINTS_PER_JOINT} points per joint; \
+             one step costs {} rules, {} parameters, {} flops; worst max error / range of the \
+             mapped matrices: Jᵀ {:.2e}, B J⁻¹ {:.2e}{}.",
+            if structured { "structured" } else { "plain" },
+            if structured { "inputs q2 … qN, rotation by q1 exact" } else { "inputs q1 … qN" },
+            s.rules,
+            s.params,
+            s.flops,
+            worst(&[NdMatrix::Jt, NdMatrix::Kt]),
+            worst(&[NdMatrix::BJinv, NdMatrix::BK]),
+            if gravity { format!(", g {:.2e}", worst(&[NdMatrix::Gravity])) } else { String::new() },
+        ),
+        format!("§4 margins (min eigenvalue of sym(I + Ψ), > 0 required): {}.", margins.join(", ")),
+    ];
+    Ok((law, facts))
+}
