@@ -88,7 +88,10 @@ fn a_new_arm_needs_only_a_urdf_and_an_experiment_file() {
         rms("mbt") < rms("pd") && rms("full") <= rms("mbt"),
         "{summary}"
     );
-    assert!(rms("fmt") < 0.5 * rms("mbt_no_g"), "PD+FMT maps g too: {summary}");
+    assert!(
+        rms("fmt") < 0.5 * rms("mbt_no_g"),
+        "PD+FMT maps g too: {summary}"
+    );
     assert!(summary["conditioning"]["max_condition"].as_f64().unwrap() < 100.0);
     let html = std::fs::read_to_string(dir.join("out/report.html")).unwrap();
     assert!(html.contains("Torque of elbow") && html.contains("z error"));

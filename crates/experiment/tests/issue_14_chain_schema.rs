@@ -46,6 +46,9 @@ fn the_shipped_experiments_load() {
         assert_eq!(e.task, task, "{file}");
         assert!(e.trajectory.build::<3>().is_ok(), "{file}");
     }
+    let pose = load_chain(&repo("experiments/ur5-pose.toml")).unwrap();
+    assert_eq!((pose.joints(), pose.task), (6, TaskKind::Pose));
+    assert!(pose.trajectory.build::<6>().is_ok());
     assert_eq!(
         load_chain(&repo("experiments/ur5-position.toml"))
             .unwrap()

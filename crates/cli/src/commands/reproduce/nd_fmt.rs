@@ -43,6 +43,15 @@ pub(super) fn pd_fmt<const N: usize>(
     path_states: &[Vec<f64>],
     gravity: bool,
 ) -> Result<(BoxedController<N>, Vec<String>), String> {
+    if N > 3 {
+        return Err(format!(
+            "the fixed map settings of this path (3 MFs per input, {POINTS_PER_JOINT} points per \
+             joint) give 3^{} rules per element and {POINTS_PER_JOINT}^{N} training points for \
+             {N} joints; `cargo run --release -p fuzzymap-mapping --example nd_ur5_pose` trains \
+             and costs the 6-joint maps instead",
+            N - 1
+        ));
+    }
     let domain = JointBox::covering(path_states, BOX_MARGIN_RAD, &[POINTS_PER_JOINT; N])
         .map_err(|e| e.to_string())?;
     let (trained, structured) = match train_nd_maps(
