@@ -79,11 +79,13 @@ fn closed_loop(c: &mut Criterion) {
             let sim = NdSimulator::new(model.clone(), config(substeps)).unwrap();
             g.bench_function(format!("{name}_pd_mbt_20s_{substeps}_substeps"), |b| {
                 b.iter(|| {
-                    let mut law = if gravity {
-                        nd::PdMbt::with_exact_gravity(model.clone(), gains).unwrap()
+                    let term = if gravity {
+                        nd::GravityCompensation::Exact
                     } else {
-                        nd::PdMbt::new(model.clone(), gains).unwrap()
+                        nd::GravityCompensation::None
                     };
+                    let mut law: nd::PdMbt<_, f64, 3, nd::GravityCompensation> =
+                        nd::PdMbt::with_gravity(model.clone(), gains, term).unwrap();
                     sim.run(&mut law, &circle, start, &mut ()).unwrap().metrics
                 })
             });
