@@ -1,9 +1,9 @@
 //! A 20 s closed loop of a 3-joint arm (issue 14 goal: ≤ 50 ms): PD+MBT (Eq. 10) on the planar
 //! 3-link arm of `experiments/planar3.toml` (its URDF, task (x, y, φ), the circle of that file,
 //! 1 kHz zero-order hold), and PD+MBT + exact g on the UR5 with the wrist locked
-//! (`experiments/ur5-position.toml`), each with 10 RK4 substeps (the experiments' setting:
-//! 20,001 controller steps, 200,000 RK4 steps = 800,000 forward dynamics) and with 1 substep
-//! (80,000 forward dynamics), no log.
+//! (`experiments/ur5-position.toml`), each with 1 RK4 substep per period (the experiments'
+//! setting: 20,001 controller steps, 20,000 RK4 steps = 80,000 forward dynamics) and with 10
+//! (800,000 forward dynamics), no log.
 
 use criterion::{criterion_main, Criterion};
 use fuzzymap_chain::{ChainSpec, UrdfChain};
