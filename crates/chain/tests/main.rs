@@ -2,6 +2,7 @@
 
 mod common;
 mod conformance;
+mod coriolis_matrix;
 mod posture;
 mod properties;
 mod urdf_errors;
