@@ -46,7 +46,7 @@ impl CoulombModel {
     #[inline]
     pub fn sign(&self, qd: f64) -> f64 {
         match *self {
-            CoulombModel::Tanh { velocity_scale } => (qd / velocity_scale).tanh(),
+            CoulombModel::Tanh { velocity_scale } => saturating_tanh(qd / velocity_scale),
             CoulombModel::Sign => {
                 if qd > 0.0 {
                     1.0
@@ -57,6 +57,37 @@ impl CoulombModel {
                 }
             }
         }
+    }
+}
+
+/// |x| at and above which tanh x rounds to ±1 exactly (tanh 20 = 1 − 8.5·10⁻¹⁸, below half an
+/// ulp under 1; libm then computes 1 − 2/(e^{2|x|} + 1) only to get 1).
+pub(crate) const TANH_SATURATION: f64 = 20.0;
+
+/// x² above which e^{−x²} rounds to +0 (e^{−745.1332…} is half the smallest subnormal
+/// 2⁻¹⁰⁷⁴; 745.2 has a margin).
+pub(crate) const GAUSSIAN_UNDERFLOW: f64 = 745.2;
+
+/// tanh x, with ±1 for |x| ≥ [`TANH_SATURATION`] without calling libm (the same bits: the
+/// Coulomb term of a joint that moves faster than 20 ε is F · sgn q̇ exactly).
+#[inline]
+pub(crate) fn saturating_tanh(x: f64) -> f64 {
+    if x.abs() >= TANH_SATURATION {
+        1.0_f64.copysign(x)
+    } else {
+        x.tanh()
+    }
+}
+
+/// e^{−x²}, with +0 for x² > [`GAUSSIAN_UNDERFLOW`] without calling libm (the same bits: the
+/// Stribeck term of a joint faster than ≈ 27.3 v_s is exactly zero).
+#[inline]
+pub(crate) fn gaussian(x: f64) -> f64 {
+    let x2 = x * x;
+    if x2 > GAUSSIAN_UNDERFLOW {
+        0.0
+    } else {
+        (-x2).exp()
     }
 }
 
@@ -160,7 +191,7 @@ impl Friction {
         let (fc, fs) = (self.coulomb_nm[j], self.static_nm[j]);
         let level = if fs > fc {
             let x = qd / self.stribeck_velocity_rad_s[j];
-            fc + (fs - fc) * (-x * x).exp()
+            fc + (fs - fc) * gaussian(x)
         } else {
             fc
         };
@@ -193,10 +224,25 @@ impl Friction {
 /// | Name | Default | Unit | Meaning |
 /// |---|---|---|---|
 /// | `time_constant_s` | none | s | T; none: τ_a = τ |
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy)]
 pub struct ActuatorLag {
     time_constant_s: Option<f64>,
     tau_nm: Vec2<f64>,
+    /// The substep the factors below belong to (bits of dt, s; NaN bits: none yet).
+    step_bits: u64,
+    /// e^{−dt/T} and (T/dt)(1 − e^{−dt/T}) for that substep.
+    decay: f64,
+    mean: f64,
+}
+
+/// No substep cached yet (the bits of a NaN, which no dt has).
+const NO_STEP: u64 = 0x7ff8_dead_0000_0000;
+
+/// Equal time constants and lagged torques (the cached substep factors are not state).
+impl PartialEq for ActuatorLag {
+    fn eq(&self, other: &Self) -> bool {
+        self.time_constant_s == other.time_constant_s && self.tau_nm == other.tau_nm
+    }
 }
 
 impl ActuatorLag {
@@ -205,6 +251,9 @@ impl ActuatorLag {
         ActuatorLag {
             time_constant_s: None,
             tau_nm: [0.0, 0.0],
+            step_bits: NO_STEP,
+            decay: f64::NAN,
+            mean: f64::NAN,
         }
     }
 
@@ -224,7 +273,7 @@ impl ActuatorLag {
         }
         Ok(ActuatorLag {
             time_constant_s,
-            tau_nm: [0.0, 0.0],
+            ..ActuatorLag::none()
         })
     }
 
@@ -241,8 +290,13 @@ impl ActuatorLag {
         let Some(t) = self.time_constant_s else {
             return tau;
         };
-        let decay = (-dt / t).exp();
-        let mean = t / dt * (1.0 - decay);
+        // dt is constant over a run: e^{−dt/T} once, not per substep (the same bits).
+        if dt.to_bits() != self.step_bits {
+            self.decay = (-dt / t).exp();
+            self.mean = t / dt * (1.0 - self.decay);
+            self.step_bits = dt.to_bits();
+        }
+        let (decay, mean) = (self.decay, self.mean);
         let mut applied = [0.0; 2];
         for j in 0..2 {
             let d = self.tau_nm[j] - tau[j];
@@ -250,5 +304,77 @@ impl ActuatorLag {
             self.tau_nm[j] = tau[j] + d * decay;
         }
         applied
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The floats next to x (one ulp down and up).
+    fn around(x: f64) -> [f64; 3] {
+        [
+            f64::from_bits(x.to_bits() - 1),
+            x,
+            f64::from_bits(x.to_bits() + 1),
+        ]
+    }
+
+    #[test]
+    fn saturating_tanh_is_libm_tanh_on_both_sides_of_the_threshold() {
+        for t in [
+            TANH_SATURATION,
+            19.0,
+            19.5,
+            21.0,
+            22.0,
+            25.0,
+            1e3,
+            f64::INFINITY,
+        ] {
+            for x in around(t).into_iter().chain(around(-t)) {
+                assert_eq!(saturating_tanh(x).to_bits(), x.tanh().to_bits(), "{x}");
+            }
+        }
+        assert_eq!(saturating_tanh(-0.0).to_bits(), (-0.0_f64).to_bits());
+        assert!(saturating_tanh(f64::NAN).is_nan());
+        // The threshold is not vacuous: below ≈ 19 libm's tanh is not 1.
+        assert!(18.0_f64.tanh() < 1.0);
+    }
+
+    #[test]
+    fn gaussian_is_libm_exp_on_both_sides_of_the_underflow() {
+        for x2 in [GAUSSIAN_UNDERFLOW, 745.13, 745.14, 746.0, 1e4] {
+            let x = x2.sqrt();
+            for y in around(x).into_iter().chain(around(-x)) {
+                assert_eq!(gaussian(y).to_bits(), (-y * y).exp().to_bits(), "{y}");
+            }
+        }
+        assert_eq!(gaussian(f64::INFINITY).to_bits(), 0.0_f64.to_bits());
+        assert!(gaussian(f64::NAN).is_nan());
+        // The threshold is not vacuous: just below it e^{−x²} is a subnormal, not 0.
+        assert!((-745.13_f64).exp() > 0.0);
+    }
+
+    #[test]
+    fn actuator_lag_caches_its_factors_per_substep_bit_for_bit() {
+        let t = 0.002;
+        let mut lag = ActuatorLag::new(Some(t)).unwrap();
+        let (mut tau_a, cmd) = ([0.0_f64; 2], [1.5, -0.7]);
+        for dt in [1e-4, 1e-4, 2e-4, 1e-4] {
+            // The uncached formula.
+            let decay = (-dt / t).exp();
+            let mean = t / dt * (1.0 - decay);
+            let want: Vec<f64> = (0..2)
+                .map(|j| cmd[j] + (tau_a[j] - cmd[j]) * mean)
+                .collect();
+            tau_a = [0, 1].map(|j| cmd[j] + (tau_a[j] - cmd[j]) * decay);
+            let got = lag.advance(cmd, dt);
+            assert_eq!(
+                got.map(f64::to_bits).to_vec(),
+                want.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+            );
+        }
+        assert!(lag.advance(cmd, f64::NAN).iter().all(|v| v.is_nan()));
     }
 }

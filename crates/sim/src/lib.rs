@@ -9,6 +9,7 @@ mod plant;
 mod rng;
 mod sensor;
 mod sim;
+mod stage;
 mod trajectory;
 mod waypoints;
 

@@ -7,6 +7,8 @@ use fuzzymap_control::JointState;
 
 use crate::error::Result;
 use crate::friction::{ActuatorLag, CoulombModel, Friction};
+use crate::stage::{stage_sin_cos, StageInertia};
+use fuzzymap_real::Real;
 
 /// Scale factors that make the plant differ from the model the controller uses.
 ///
@@ -151,23 +153,52 @@ impl Plant {
 
     /// One classic RK4 step of length `dt` (s) with the torque τ (N m) held constant.
     ///
+    /// The stages evaluate [`acceleration`](Self::acceleration)'s model with one `sin_cos` of
+    /// q2 per step and no division on the velocity chain (`crate::stage`, issue 12): the
+    /// same q̈ up to rounding (a few ulp), not bit for bit. Finiteness is checked once per step;
+    /// a non-finite stage gives the error that stage's `acceleration` gives.
+    ///
     /// # Errors
-    /// [`crate::SimError::Arm`] when a stage is not finite.
+    /// [`crate::SimError::Arm`] when the state, the torque or a stage is not finite.
     pub fn rk4_step(
         &self,
         s: &JointState<f64>,
         tau: Vec2<f64>,
         dt: f64,
     ) -> Result<JointState<f64>> {
+        if !all_finite(&[s.q, s.qd, tau]) {
+            self.acceleration(s.q, s.qd, tau)?;
+        }
+        let arm = &self.arm;
+        let frictionless = self.friction.is_zero();
+        // τ − τ_c(q̇); with every level zero exactly τ (τ − 0 = τ), so no tanh.
+        let net = |qd: Vec2<f64>| {
+            if frictionless {
+                tau
+            } else {
+                let tc = self.coulomb(qd);
+                [tau[0] - tc[0], tau[1] - tc[1]]
+            }
+        };
+        // B and C depend on q2 only: a stage is (sin q2, cos q2) and q̇.
+        let stage = |sc: (f64, f64), qd: Vec2<f64>| {
+            StageInertia::new(arm, sc).acceleration(arm, qd, net(qd))
+        };
         let add = |a: Vec2<f64>, b: Vec2<f64>, h: f64| [a[0] + h * b[0], a[1] + h * b[1]];
+        let (q0, sc0) = (s.q[1], Real::sin_cos(s.q[1]));
         let k1v = s.qd;
-        let k1a = self.acceleration(s.q, s.qd, tau)?;
+        let k1a = stage(sc0, s.qd);
         let (q2, v2) = (add(s.q, k1v, 0.5 * dt), add(s.qd, k1a, 0.5 * dt));
-        let k2a = self.acceleration(q2, v2, tau)?;
+        let k2a = stage(stage_sin_cos(q0, sc0, q2[1]), v2);
         let (q3, v3) = (add(s.q, v2, 0.5 * dt), add(s.qd, k2a, 0.5 * dt));
-        let k3a = self.acceleration(q3, v3, tau)?;
+        let k3a = stage(stage_sin_cos(q0, sc0, q3[1]), v3);
         let (q4, v4) = (add(s.q, v3, dt), add(s.qd, k3a, dt));
-        let k4a = self.acceleration(q4, v4, tau)?;
+        let k4a = stage(stage_sin_cos(q0, sc0, q4[1]), v4);
+        if !all_finite(&[q2, v2, q3, v3, q4, v4]) {
+            for (q, v) in [(q2, v2), (q3, v3), (q4, v4)] {
+                self.acceleration(q, v, tau)?;
+            }
+        }
         let h6 = dt / 6.0;
         let comb = |x: Vec2<f64>, a: Vec2<f64>, b: Vec2<f64>, c: Vec2<f64>, d: Vec2<f64>| {
             [
@@ -180,4 +211,10 @@ impl Plant {
             qd: comb(s.qd, k1a, k2a, k3a, k4a),
         })
     }
+}
+
+/// Every component finite (no short circuit: one branch for all).
+#[inline]
+fn all_finite(vs: &[Vec2<f64>]) -> bool {
+    vs.iter().flatten().fold(true, |ok, v| ok & v.is_finite())
 }
