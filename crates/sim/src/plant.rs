@@ -169,31 +169,20 @@ impl Plant {
         if !all_finite(&[s.q, s.qd, tau]) {
             self.acceleration(s.q, s.qd, tau)?;
         }
-        let arm = &self.arm;
         let frictionless = self.friction.is_zero();
-        // τ − τ_c(q̇); with every level zero exactly τ (τ − 0 = τ), so no tanh.
-        let net = |qd: Vec2<f64>| {
-            if frictionless {
-                tau
-            } else {
-                let tc = self.coulomb(qd);
-                [tau[0] - tc[0], tau[1] - tc[1]]
-            }
-        };
-        // B and C depend on q2 only: a stage is (sin q2, cos q2) and q̇.
-        let stage = |sc: (f64, f64), qd: Vec2<f64>| {
-            StageInertia::new(arm, sc).acceleration(arm, qd, net(qd))
-        };
         let add = |a: Vec2<f64>, b: Vec2<f64>, h: f64| [a[0] + h * b[0], a[1] + h * b[1]];
+        let half = 0.5 * dt;
         let (q0, sc0) = (s.q[1], Real::sin_cos(s.q[1]));
+        // Stage i sits at q2 + δ_i, δ_i = h_i · q̇2 of the stage before.
+        let at = |h: f64, v: Vec2<f64>| stage_sin_cos(q0, sc0, h * v[1]);
         let k1v = s.qd;
-        let k1a = stage(sc0, s.qd);
-        let (q2, v2) = (add(s.q, k1v, 0.5 * dt), add(s.qd, k1a, 0.5 * dt));
-        let k2a = stage(stage_sin_cos(q0, sc0, q2[1]), v2);
-        let (q3, v3) = (add(s.q, v2, 0.5 * dt), add(s.qd, k2a, 0.5 * dt));
-        let k3a = stage(stage_sin_cos(q0, sc0, q3[1]), v3);
+        let k1a = self.stage(sc0, s.qd, tau, frictionless);
+        let (q2, v2) = (add(s.q, k1v, half), add(s.qd, k1a, half));
+        let k2a = self.stage(at(half, k1v), v2, tau, frictionless);
+        let (q3, v3) = (add(s.q, v2, half), add(s.qd, k2a, half));
+        let k3a = self.stage(at(half, v2), v3, tau, frictionless);
         let (q4, v4) = (add(s.q, v3, dt), add(s.qd, k3a, dt));
-        let k4a = stage(stage_sin_cos(q0, sc0, q4[1]), v4);
+        let k4a = self.stage(at(dt, v3), v4, tau, frictionless);
         if !all_finite(&[q2, v2, q3, v3, q4, v4]) {
             for (q, v) in [(q2, v2), (q3, v3), (q4, v4)] {
                 self.acceleration(q, v, tau)?;
@@ -210,6 +199,27 @@ impl Plant {
             q: comb(s.q, k1v, v2, v3, v4),
             qd: comb(s.qd, k1a, k2a, k3a, k4a),
         })
+    }
+}
+
+impl Plant {
+    /// One RK4 stage: q̈ at the stage's (sin q2, cos q2) and q̇ under τ − τ_c(q̇) (with every
+    /// Coulomb level zero τ itself, τ − 0 = τ, so no tanh).
+    #[inline(always)]
+    fn stage(
+        &self,
+        sc: (f64, f64),
+        qd: Vec2<f64>,
+        tau: Vec2<f64>,
+        frictionless: bool,
+    ) -> Vec2<f64> {
+        let net = if frictionless {
+            tau
+        } else {
+            let tc = self.coulomb(qd);
+            [tau[0] - tc[0], tau[1] - tc[1]]
+        };
+        StageInertia::new(&self.arm, sc).acceleration(&self.arm, qd, net)
     }
 }
 

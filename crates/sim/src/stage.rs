@@ -38,18 +38,18 @@ pub(crate) fn small_sin_versin(delta: f64) -> (f64, f64) {
     (sin, versin)
 }
 
-/// (sin a, cos a) of a stage angle a = q2 + δ from (sin q2, cos q2) = `start`: angle addition
-/// with δ = a − q2 (exact when |δ| ≤ |q2|, Fast2Sum), `sin_cos` of a when |δ| exceeds
-/// [`TAYLOR_MAX_DELTA`] (or is NaN: the NaN then propagates either way).
+/// (sin(q2 + δ), cos(q2 + δ)) of a stage from (sin q2, cos q2) = `start` by angle addition,
+/// or `sin_cos` of fl(q2 + δ) when |δ| exceeds [`TAYLOR_MAX_DELTA`] (or is NaN: the NaN then
+/// propagates either way). δ enters unrounded: the pair is that of the exact q2 + δ, where
+/// [`Arm::forward_dynamics`] sees the rounded fl(q2 + δ) (≤ ½ ulp of q2 apart).
 #[inline]
-pub(crate) fn stage_sin_cos(start_q2: f64, start: (f64, f64), a: f64) -> (f64, f64) {
-    let delta = a - start_q2;
+pub(crate) fn stage_sin_cos(start_q2: f64, start: (f64, f64), delta: f64) -> (f64, f64) {
     if delta.abs() <= TAYLOR_MAX_DELTA {
         let (s0, c0) = start;
         let (sd, vd) = small_sin_versin(delta);
         (s0 + (c0 * sd - s0 * vd), c0 - (s0 * sd + c0 * vd))
     } else {
-        Real::sin_cos(a)
+        Real::sin_cos(start_q2 + delta)
     }
 }
 
@@ -134,7 +134,7 @@ mod tests {
     fn beyond_the_bound_the_stage_uses_sin_cos_bit_for_bit() {
         let q2 = 1.352261;
         let a = q2 + 2.0 * TAYLOR_MAX_DELTA;
-        let got = stage_sin_cos(q2, Real::sin_cos(q2), a);
+        let got = stage_sin_cos(q2, Real::sin_cos(q2), a - q2);
         let want = Real::sin_cos(a);
         assert_eq!(got.0.to_bits(), want.0.to_bits());
         assert_eq!(got.1.to_bits(), want.1.to_bits());
@@ -143,13 +143,25 @@ mod tests {
     proptest! {
         #[test]
         fn stage_sin_cos_matches_libm(
-            q2 in -4.0 * core::f64::consts::PI..4.0 * core::f64::consts::PI,
+            q2 in prop_oneof![
+                -4.0 * core::f64::consts::PI..4.0 * core::f64::consts::PI,
+                -1e-2..1e-2_f64,
+            ],
             v in -50.0..50.0_f64,
             h in prop::sample::select(vec![0.5e-4, 1e-4, 1e-3]),
         ) {
             let a = q2 + h * v;
-            let (s, c) = stage_sin_cos(q2, Real::sin_cos(q2), a);
-            let (ls, lc) = Real::sin_cos(a);
+            let (s, c) = stage_sin_cos(q2, Real::sin_cos(q2), h * v);
+            // The reference at the exact q2 + hv: libm at the rounded a, moved by the rounding
+            // error e = (q2 − a) + hv (exact, Fast2Sum, |q2| ≥ |hv| here) to first order.
+            let (sa, ca) = Real::sin_cos(a);
+            let e = (q2 - a) + h * v;
+            if (h * v).abs() > TAYLOR_MAX_DELTA {
+                // The fallback: libm at the rounded angle, bit for bit.
+                prop_assert_eq!((s.to_bits(), c.to_bits()), (sa.to_bits(), ca.to_bits()));
+                return Ok(());
+            }
+            let (ls, lc) = (sa + ca * e, ca - sa * e);
             // Absolute: a few units of 2⁻⁵³ (libm's own error is < 1 ulp).
             prop_assert!((s - ls).abs() <= 2.0 * f64::EPSILON, "sin {a}: {s} vs {ls}");
             prop_assert!((c - lc).abs() <= 2.0 * f64::EPSILON, "cos {a}: {c} vs {lc}");
@@ -173,7 +185,7 @@ mod tests {
             let exact = StageInertia::new(&arm, Real::sin_cos(q2)).acceleration(&arm, qd, tau);
             // With the angle-addition pair: B, C move by ~1 ulp of their entries, so the error
             // is bounded by the entries' scale (|adj B| |r| / det B), not by |q̈| (cancellation).
-            let at = StageInertia::new(&arm, stage_sin_cos(start, Real::sin_cos(start), q2));
+            let at = StageInertia::new(&arm, stage_sin_cos(start, Real::sin_cos(start), q2 - start));
             let fast = at.acceleration(&arm, qd, tau);
             let b = arm.mass_matrix([0.0, q2]);
             let det = b.det();
