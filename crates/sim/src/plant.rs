@@ -166,15 +166,58 @@ impl Plant {
         tau: Vec2<f64>,
         dt: f64,
     ) -> Result<JointState<f64>> {
+        self.rk4_step_from(s, tau, dt, Pivot::at(s.q[1]))
+    }
+
+    /// `steps` RK4 steps of length `dt` (s), step i under the torque `torque()` returns for it
+    /// (N m, e.g. [`ActuatorLag::advance`]): [`rk4_step`](Self::rk4_step) `steps` times, the
+    /// same arithmetic except that step i > 0 takes its stages' sines and cosines by angle
+    /// addition from `sin_cos` of step i − 1's start (|δ| ≤ 2 dt |q̇2|), so that `sin_cos`
+    /// runs alongside step i − 1 instead of ahead of step i's first stage.
+    ///
+    /// # Errors
+    /// As [`rk4_step`](Self::rk4_step), at the first failing step.
+    pub fn rk4_steps(
+        &self,
+        s: &JointState<f64>,
+        steps: usize,
+        dt: f64,
+        mut torque: impl FnMut() -> Vec2<f64>,
+    ) -> Result<JointState<f64>> {
+        let mut state = *s;
+        let mut pivot = Pivot::at(state.q[1]);
+        for i in 0..steps {
+            let here = if i == 0 { pivot } else { Pivot::at(state.q[1]) };
+            state = self.rk4_step_from(&state, torque(), dt, pivot)?;
+            pivot = here;
+        }
+        Ok(state)
+    }
+
+    /// One RK4 step whose stage angles q2 + δ take their sine and cosine from `pivot`.
+    #[inline(always)]
+    fn rk4_step_from(
+        &self,
+        s: &JointState<f64>,
+        tau: Vec2<f64>,
+        dt: f64,
+        pivot: Pivot,
+    ) -> Result<JointState<f64>> {
         if !all_finite(&[s.q, s.qd, tau]) {
             self.acceleration(s.q, s.qd, tau)?;
         }
         let frictionless = self.friction.is_zero();
         let add = |a: Vec2<f64>, b: Vec2<f64>, h: f64| [a[0] + h * b[0], a[1] + h * b[1]];
         let half = 0.5 * dt;
-        let (q0, sc0) = (s.q[1], Real::sin_cos(s.q[1]));
+        // δ of the step's start from the pivot: exact (Fast2Sum) and 0 for rk4_step.
+        let d0 = s.q[1] - pivot.q2;
+        let sc0 = if d0.to_bits() == 0 {
+            pivot.sin_cos
+        } else {
+            stage_sin_cos(pivot.q2, pivot.sin_cos, d0)
+        };
         // Stage i sits at q2 + δ_i, δ_i = h_i · q̇2 of the stage before.
-        let at = |h: f64, v: Vec2<f64>| stage_sin_cos(q0, sc0, h * v[1]);
+        let at = |h: f64, v: Vec2<f64>| stage_sin_cos(pivot.q2, pivot.sin_cos, d0 + h * v[1]);
         let k1v = s.qd;
         let k1a = self.stage(sc0, s.qd, tau, frictionless);
         let (q2, v2) = (add(s.q, k1v, half), add(s.qd, k1a, half));
@@ -220,6 +263,23 @@ impl Plant {
             [tau[0] - tc[0], tau[1] - tc[1]]
         };
         StageInertia::new(&self.arm, sc).acceleration(&self.arm, qd, net)
+    }
+}
+
+/// An angle and its `sin_cos`, from which RK4 stages nearby take theirs.
+#[derive(Debug, Clone, Copy)]
+struct Pivot {
+    q2: f64,
+    sin_cos: (f64, f64),
+}
+
+impl Pivot {
+    #[inline(always)]
+    fn at(q2: f64) -> Self {
+        Pivot {
+            q2,
+            sin_cos: Real::sin_cos(q2),
+        }
     }
 }
 

@@ -264,15 +264,14 @@ impl Simulator {
             );
             observer.on_sample(&sample)?;
             if k < n {
-                for _ in 0..cfg.substeps {
-                    let tau = actuator.advance(sample.tau, dt);
-                    state = self.plant.rk4_step(&state, tau, dt).map_err(|_| {
-                        SimError::NonFiniteState {
-                            t,
-                            what: "RK4 stage",
-                        }
+                let torque = || actuator.advance(sample.tau, dt);
+                state = self
+                    .plant
+                    .rk4_steps(&state, cfg.substeps, dt, torque)
+                    .map_err(|_| SimError::NonFiniteState {
+                        t,
+                        what: "RK4 stage",
                     })?;
-                }
             }
         }
         Ok(RunOutput {
