@@ -7,8 +7,7 @@ use fuzzymap_control::JointState;
 
 use crate::error::Result;
 use crate::friction::{ActuatorLag, CoulombModel, Friction};
-use crate::stage::{stage_sin_cos, StageInertia};
-use fuzzymap_real::Real;
+use crate::stage::{Pivot, StageInertia};
 
 /// Scale factors that make the plant differ from the model the controller uses.
 ///
@@ -209,15 +208,11 @@ impl Plant {
         let frictionless = self.friction.is_zero();
         let add = |a: Vec2<f64>, b: Vec2<f64>, h: f64| [a[0] + h * b[0], a[1] + h * b[1]];
         let half = 0.5 * dt;
-        // δ of the step's start from the pivot: exact (Fast2Sum) and 0 for rk4_step.
-        let d0 = s.q[1] - pivot.q2;
-        let sc0 = if d0.to_bits() == 0 {
-            pivot.sin_cos
-        } else {
-            stage_sin_cos(pivot.q2, pivot.sin_cos, d0)
-        };
+        // δ of the step's start from the pivot: exact (Fast2Sum), +0 for rk4_step.
+        let d0 = s.q[1] - pivot.q2();
+        let sc0 = pivot.sin_cos_at(d0);
         // Stage i sits at q2 + δ_i, δ_i = h_i · q̇2 of the stage before.
-        let at = |h: f64, v: Vec2<f64>| stage_sin_cos(pivot.q2, pivot.sin_cos, d0 + h * v[1]);
+        let at = |h: f64, v: Vec2<f64>| pivot.sin_cos_at(d0 + h * v[1]);
         let k1v = s.qd;
         let k1a = self.stage(sc0, s.qd, tau, frictionless);
         let (q2, v2) = (add(s.q, k1v, half), add(s.qd, k1a, half));
@@ -263,23 +258,6 @@ impl Plant {
             [tau[0] - tc[0], tau[1] - tc[1]]
         };
         StageInertia::new(&self.arm, sc).acceleration(&self.arm, qd, net)
-    }
-}
-
-/// An angle and its `sin_cos`, from which RK4 stages nearby take theirs.
-#[derive(Debug, Clone, Copy)]
-struct Pivot {
-    q2: f64,
-    sin_cos: (f64, f64),
-}
-
-impl Pivot {
-    #[inline(always)]
-    fn at(q2: f64) -> Self {
-        Pivot {
-            q2,
-            sin_cos: Real::sin_cos(q2),
-        }
     }
 }
 

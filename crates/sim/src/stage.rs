@@ -3,13 +3,12 @@
 //!
 //! Two changes, each a rounding-level difference from [`Arm::forward_dynamics`]:
 //!
-//! * **One `sin_cos` per RK4 step.** B and C depend on q2 only. The stages of one step sit at
-//!   q2 + δ with δ = h·v, |δ| ≤ dt·|q̇2| (≤ 5·10⁻³ rad for dt = 10⁻⁴ s and 50 rad/s), so from
-//!   (sin q2, cos q2) at the step's start the angle-addition formulas
-//!   sin(q2 + δ) = sin q2 + (cos q2 · sin δ − sin q2 · (1 − cos δ)) and
-//!   cos(q2 + δ) = cos q2 − (sin q2 · sin δ + cos q2 · (1 − cos δ)) give each stage's pair, with
-//!   sin δ and 1 − cos δ from short Taylor polynomials ([`small_sin_versin`]). Beyond
-//!   [`TAYLOR_MAX_DELTA`] the stage falls back to `sin_cos` of its angle.
+//! * **One `sin_cos` per RK4 step.** B and C depend on q2 only. The stages sit at q2 + δ with
+//!   δ a few h·q̇2 (|δ| ≤ 2 dt |q̇2| ≤ 10⁻² rad for dt = 10⁻⁴ s and 50 rad/s), so from
+//!   (sin q2, cos q2) of a nearby [`Pivot`] each stage's pair is the Taylor polynomial of
+//!   degree 6 of sin and cos about q2 (the angle-addition formulas with the series of sin δ
+//!   and cos δ, multiplied out), evaluated by Estrin's scheme. Beyond [`TAYLOR_MAX_DELTA`]
+//!   the stage falls back to `sin_cos` of its angle.
 //! * **No division on the velocity chain.** det B depends on the stage angle only, so
 //!   1/det B is computed as soon as the angle is known, in parallel with the previous stage,
 //!   and q̈ = (adj B · r) · (1/det B) multiplies.
@@ -17,40 +16,86 @@
 use fuzzymap_arm::{Arm, Mat2, Vec2};
 use fuzzymap_real::Real;
 
-/// |δ| (rad) up to which [`small_sin_versin`] is used: 2⁻⁷ ≈ 7.8·10⁻³ rad.
+/// |δ| (rad) up to which [`Pivot::sin_cos_at`] uses the Taylor polynomials: 2⁻⁷ ≈ 7.8·10⁻³.
 ///
-/// Truncation bounds (Lagrange remainders of alternating series with decreasing terms), for
-/// |δ| ≤ 2⁻⁷: sin δ = δ − δ³/6 + δ⁵/120 + r₁ with |r₁| ≤ δ⁷/5040, relative to |sin δ| ≥
-/// |δ|(1 − δ²/6): ≤ 1.0001 · δ⁶/5040 ≤ 4.6·10⁻¹⁷ < 2⁻⁵⁴; 1 − cos δ = δ²/2 − δ⁴/24 + δ⁶/720 + r₂
-/// with |r₂| ≤ δ⁸/40320, relative to 1 − cos δ ≥ (δ²/2)(1 − δ²/12): ≤ 1.0001 · δ⁶/20160 ≤
-/// 1.2·10⁻¹⁷ < 2⁻⁵⁶. Both are below half an ulp of the value (2⁻⁵³ relative), and the terms
-/// they enter are at most |δ| ≤ 2⁻⁷ times the result, so the truncation is ≤ 2⁻⁶¹ of the stage's
-/// sine or cosine.
+/// Truncation bound (Lagrange remainder; every derivative of sin and cos is at most 1 in
+/// magnitude): |sin(q2 + δ) − P₆(δ)| ≤ |δ|⁷/7! ≤ 2⁻⁴⁹/5040 < 2⁻⁶¹, the same for cos: below
+/// 1/256 of an ulp of 1 (2⁻⁵³), far below the rounding of the evaluation itself (≤ 1 ulp).
 pub(crate) const TAYLOR_MAX_DELTA: f64 = 1.0 / 128.0;
 
-/// (sin δ, 1 − cos δ) for |δ| ≤ [`TAYLOR_MAX_DELTA`], Taylor polynomials of degree 5 and 6
-/// (truncation below 2⁻⁵⁴ relative, see [`TAYLOR_MAX_DELTA`]).
-#[inline]
-pub(crate) fn small_sin_versin(delta: f64) -> (f64, f64) {
-    let d2 = delta * delta;
-    let sin = delta + delta * d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0));
-    let versin = d2 * (0.5 + d2 * (-1.0 / 24.0 + d2 * (1.0 / 720.0)));
-    (sin, versin)
+/// An angle q2 with its `sin_cos` and the Taylor coefficients of sin and cos about it, from
+/// which RK4 stages nearby (q2 + δ, |δ| ≤ [`TAYLOR_MAX_DELTA`]) take their sine and cosine.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Pivot {
+    /// q2, rad.
+    q2: f64,
+    /// sin q2, cos q2.
+    sin_cos: (f64, f64),
+    /// sin⁽ᵏ⁾(q2)/k!, k = 0 … 6.
+    sin_series: [f64; 7],
+    /// cos⁽ᵏ⁾(q2)/k!, k = 0 … 6.
+    cos_series: [f64; 7],
 }
 
-/// (sin(q2 + δ), cos(q2 + δ)) of a stage from (sin q2, cos q2) = `start` by angle addition,
-/// or `sin_cos` of fl(q2 + δ) when |δ| exceeds [`TAYLOR_MAX_DELTA`] (or is NaN: the NaN then
-/// propagates either way). δ enters unrounded: the pair is that of the exact q2 + δ, where
-/// [`Arm::forward_dynamics`] sees the rounded fl(q2 + δ) (≤ ½ ulp of q2 apart).
-#[inline]
-pub(crate) fn stage_sin_cos(start_q2: f64, start: (f64, f64), delta: f64) -> (f64, f64) {
-    if delta.abs() <= TAYLOR_MAX_DELTA {
-        let (s0, c0) = start;
-        let (sd, vd) = small_sin_versin(delta);
-        (s0 + (c0 * sd - s0 * vd), c0 - (s0 * sd + c0 * vd))
-    } else {
-        Real::sin_cos(start_q2 + delta)
+impl Pivot {
+    /// The pivot at q2 (rad): one `sin_cos`.
+    #[inline(always)]
+    pub(crate) fn at(q2: f64) -> Self {
+        let (s, c) = Real::sin_cos(q2);
+        // d/dq: sin → cos → −sin → −cos → sin; divided by k!.
+        let f = [
+            1.0,
+            1.0,
+            0.5,
+            1.0 / 6.0,
+            1.0 / 24.0,
+            1.0 / 120.0,
+            1.0 / 720.0,
+        ];
+        let sin_d = [s, c, -s, -c, s, c, -s];
+        let cos_d = [c, -s, -c, s, c, -s, -c];
+        Pivot {
+            q2,
+            sin_cos: (s, c),
+            sin_series: core::array::from_fn(|k| sin_d[k] * f[k]),
+            cos_series: core::array::from_fn(|k| cos_d[k] * f[k]),
+        }
     }
+
+    /// The pivot's angle q2, rad.
+    #[inline(always)]
+    pub(crate) fn q2(&self) -> f64 {
+        self.q2
+    }
+
+    /// (sin(q2 + δ), cos(q2 + δ)): the pivot's own pair for δ = +0 exactly, the Taylor
+    /// polynomials for |δ| ≤ [`TAYLOR_MAX_DELTA`], else `sin_cos` of fl(q2 + δ) (also for a
+    /// NaN δ: the NaN propagates). δ enters unrounded: the pair is that of the exact q2 + δ,
+    /// where [`Arm::forward_dynamics`] sees the rounded fl(q2 + δ) (≤ ½ ulp of q2 apart).
+    #[inline(always)]
+    pub(crate) fn sin_cos_at(&self, delta: f64) -> (f64, f64) {
+        if delta.to_bits() == 0 {
+            self.sin_cos
+        } else if delta.abs() <= TAYLOR_MAX_DELTA {
+            let d2 = delta * delta;
+            let d4 = d2 * d2;
+            (
+                taylor6(&self.sin_series, delta, d2, d4),
+                taylor6(&self.cos_series, delta, d2, d4),
+            )
+        } else {
+            Real::sin_cos(self.q2 + delta)
+        }
+    }
+}
+
+/// a₀ + a₁δ + … + a₆δ⁶ by Estrin's scheme (depth 5 instead of Horner's 12), the small terms
+/// summed first and a₀ added last (one rounding at the value's magnitude).
+#[inline(always)]
+fn taylor6(a: &[f64; 7], d: f64, d2: f64, d4: f64) -> f64 {
+    let t1 = a[2] + a[3] * d;
+    let t2 = (a[4] + a[5] * d) + a[6] * d2;
+    a[0] + ((a[1] * d + d2 * t1) + d4 * t2)
 }
 
 /// The terms of the forward dynamics that depend on the stage angle only: B (Eq. 4), 1/det B
@@ -119,25 +164,23 @@ mod tests {
     }
 
     #[test]
-    fn taylor_polynomials_match_libm_up_to_the_bound() {
-        for i in 0..=2000 {
-            let d = TAYLOR_MAX_DELTA * (i as f64 / 1000.0 - 1.0);
-            let (s, v) = small_sin_versin(d);
-            assert!(ulps(s, d.sin()) <= 1.0, "sin {d}: {s} vs {}", d.sin());
-            // 1 − cos δ from libm loses the low bits of cos δ ≈ 1; compare with 2 sin²(δ/2).
-            let exact_v = 2.0 * (d / 2.0).sin().powi(2);
-            assert!(ulps(v, exact_v) <= 2.0, "versin {d}: {v} vs {exact_v}");
-        }
-    }
-
-    #[test]
-    fn beyond_the_bound_the_stage_uses_sin_cos_bit_for_bit() {
+    fn beyond_the_bound_and_at_zero_the_stage_uses_sin_cos_bit_for_bit() {
         let q2 = 1.352261;
+        let pivot = Pivot::at(q2);
         let a = q2 + 2.0 * TAYLOR_MAX_DELTA;
-        let got = stage_sin_cos(q2, Real::sin_cos(q2), a - q2);
+        let got = pivot.sin_cos_at(a - q2);
         let want = Real::sin_cos(a);
-        assert_eq!(got.0.to_bits(), want.0.to_bits());
-        assert_eq!(got.1.to_bits(), want.1.to_bits());
+        assert_eq!(
+            (got.0.to_bits(), got.1.to_bits()),
+            (want.0.to_bits(), want.1.to_bits())
+        );
+        let got = pivot.sin_cos_at(0.0);
+        let want = Real::sin_cos(q2);
+        assert_eq!(
+            (got.0.to_bits(), got.1.to_bits()),
+            (want.0.to_bits(), want.1.to_bits())
+        );
+        assert!(pivot.sin_cos_at(f64::NAN).0.is_nan());
     }
 
     proptest! {
@@ -148,10 +191,10 @@ mod tests {
                 -1e-2..1e-2_f64,
             ],
             v in -50.0..50.0_f64,
-            h in prop::sample::select(vec![0.5e-4, 1e-4, 1e-3]),
+            h in prop::sample::select(vec![0.5e-4, 1e-4, 2e-4, 1e-3]),
         ) {
             let a = q2 + h * v;
-            let (s, c) = stage_sin_cos(q2, Real::sin_cos(q2), h * v);
+            let (s, c) = Pivot::at(q2).sin_cos_at(h * v);
             // The reference at the exact q2 + hv: libm at the rounded a, moved by the rounding
             // error e = (q2 − a) + hv (exact, Fast2Sum, |q2| ≥ |hv| here) to first order.
             let (sa, ca) = Real::sin_cos(a);
@@ -185,7 +228,7 @@ mod tests {
             let exact = StageInertia::new(&arm, Real::sin_cos(q2)).acceleration(&arm, qd, tau);
             // With the angle-addition pair: B, C move by ~1 ulp of their entries, so the error
             // is bounded by the entries' scale (|adj B| |r| / det B), not by |q̈| (cancellation).
-            let at = StageInertia::new(&arm, stage_sin_cos(start, Real::sin_cos(start), q2 - start));
+            let at = StageInertia::new(&arm, Pivot::at(start).sin_cos_at(q2 - start));
             let fast = at.acceleration(&arm, qd, tau);
             let b = arm.mass_matrix([0.0, q2]);
             let det = b.det();
