@@ -210,6 +210,7 @@ impl Friction {
     }
 
     /// No Coulomb or Stribeck friction at all.
+    #[inline]
     pub fn is_zero(&self) -> bool {
         self.coulomb_nm
             .iter()
