@@ -1,6 +1,7 @@
 //! A 20 s closed-loop run of PD+MBT on Eq. 19 (1 kHz, 10 RK4 substeps: 20,001 controller
-//! steps, 200,000 RK4 steps, no log), and one RK4 step of the paper's plant (compared with
-//! MuJoCo's `mj_step` by `crates/sim/scripts/mujoco_step_speed.py`).
+//! steps, 200,000 RK4 steps, no log), one RK4 step of the paper's plant (compared with
+//! MuJoCo's `mj_step` by `crates/sim/scripts/mujoco_step_speed.py`) and ten RK4 steps as one
+//! control period of a run takes them.
 
 use criterion::{black_box, criterion_main, Criterion};
 use fuzzymap_arm::{Arm, ArmParams};
@@ -45,6 +46,21 @@ fn rk4_step(c: &mut Criterion) {
             }
             s = plant
                 .rk4_step(black_box(&s), black_box([2.0, 1.0]), 1e-4)
+                .unwrap();
+        })
+    });
+    // Ten steps as a control period runs them (`Plant::rk4_steps`: from the second step on,
+    // the stages take their sines and cosines from the step before's `sin_cos`).
+    g.bench_function("rk4_steps_x10", |b| {
+        let mut s = start;
+        let mut n = 0_u32;
+        b.iter(|| {
+            n += 1;
+            if n == 10_000 {
+                (s, n) = (start, 0);
+            }
+            s = plant
+                .rk4_steps(black_box(&s), 10, 1e-4, || black_box([2.0, 1.0]))
                 .unwrap();
         })
     });
