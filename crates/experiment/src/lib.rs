@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod budget;
+mod dist;
 mod error;
 mod ideal;
 mod ids;
@@ -12,10 +13,14 @@ mod overrides;
 mod paper;
 mod raw;
 mod raw_mapping;
+mod robustness;
 mod settings;
 mod summary;
 mod tomlerr;
 
+pub use dist::{
+    sample_text, sweep_overrides, unit, Distribution, Follower, Vary, DISTRIBUTION_FORMS,
+};
 pub use error::{ErrorLocation, ExperimentError, Result};
 /// The typed matrix elements and structured factors are the mapping crate's.
 pub use fuzzymap_mapping::{Element, ElementId, Factor};
@@ -26,4 +31,5 @@ pub use overrides::{apply_overrides, known_keys, parse_with_overrides, Override,
 pub use paper::{
     map_reference, paper_map_error, PaperMapErrors, PaperTracking, PAPER_MAP_ERRORS, PAPER_TRACKING,
 };
+pub use robustness::{Robustness, MAX_RUNS};
 pub use summary::run_summary;

@@ -21,6 +21,7 @@ use crate::raw::{
     RawArm, RawCoulomb, RawExperiment, RawGains, RawNoFire, RawPlant, RawRotor, RawSimulation,
     RawTrajectory, RawVelocity,
 };
+use crate::robustness::{self, Robustness};
 use crate::{raw_mapping, settings, tomlerr};
 
 /// The paper's experiment, as shipped in `experiments/paper.toml`.
@@ -67,6 +68,8 @@ pub struct Experiment {
     pub mapping: MappingConfig,
     /// Human-readable settings, for summaries and reports.
     pub settings: Vec<(String, String)>,
+    /// The `[robustness]` sweep `reproduce` runs for its report, if the file has the table.
+    pub robustness: Option<Robustness>,
 }
 
 impl core::fmt::Debug for Experiment {
@@ -130,7 +133,7 @@ pub fn parse(text: &str, source: &str, base: Option<&Path>) -> Result<Experiment
             column,
         })
     })?;
-    validate(raw, source, base).map_err(in_file)
+    validate(raw, source, text, base).map_err(in_file)
 }
 
 pub(crate) fn setting_error(e: SimError) -> ExperimentError {
@@ -469,7 +472,12 @@ fn no_fire(c: Option<RawNoFire>) -> NoFirePolicy {
     }
 }
 
-fn validate(raw: RawExperiment, source: &str, base: Option<&Path>) -> Result<Experiment> {
+fn validate(
+    raw: RawExperiment,
+    source: &str,
+    text: &str,
+    base: Option<&Path>,
+) -> Result<Experiment> {
     let arm = arm_params(raw.arm.unwrap_or_default())?;
     let c = raw.controllers.unwrap_or_default();
     let gains = ControllerGains {
@@ -479,6 +487,10 @@ fn validate(raw: RawExperiment, source: &str, base: Option<&Path>) -> Result<Exp
         full: gains("full", c.full, Gains::mbt_table2())?,
     };
     let plant_raw = raw.plant.unwrap_or_default();
+    let robustness = raw
+        .robustness
+        .map(|r| robustness::validate(r, &plant_raw, text, base))
+        .transpose()?;
     let sim_raw = raw.simulation.unwrap_or_default();
     let config = sim_config(&sim_raw, &plant_raw)?;
     let traj_raw = raw
@@ -542,5 +554,6 @@ fn validate(raw: RawExperiment, source: &str, base: Option<&Path>) -> Result<Exp
         duration_s: duration,
         mapping,
         settings,
+        robustness,
     })
 }

@@ -13,6 +13,7 @@ pub(crate) struct RawExperiment {
     pub(crate) simulation: Option<RawSimulation>,
     pub(crate) plant: Option<RawPlant>,
     pub(crate) mapping: Option<RawMapping>,
+    pub(crate) robustness: Option<crate::robustness::RawRobustness>,
 }
 
 /// `[arm]`: Table 1.

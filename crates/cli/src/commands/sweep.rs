@@ -4,7 +4,6 @@
 //! together. `--shard K/N` runs the runs r with r mod N = K; `fuzzymap sweep merge` combines
 //! the shards into exactly what one unsharded sweep writes.
 
-mod dist;
 mod merge;
 mod runs;
 mod table;
@@ -13,12 +12,13 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{bail, Context, Result};
-use fuzzymap_experiment::{self as experiment, ControllerId};
+use fuzzymap_experiment::{self as experiment, ControllerId, Vary};
 use fuzzymap_output::OutputDir;
+use fuzzymap_report::SweepData;
 use serde_json::{json, Value};
 
 use crate::stdio::outln;
-use dist::Vary;
+pub(crate) use runs::Setup;
 use table::Row;
 
 /// Arguments of `fuzzymap sweep`.
@@ -46,6 +46,10 @@ struct RunArgs {
     /// (plant.coulomb_nm) goes to every element; KEY[i] varies one element. Repeatable.
     #[arg(long = "vary", value_name = "KEY=DIST")]
     vary: Vec<String>,
+    /// Vary the perturbations of the experiment's `[robustness]` table (the sweep `reproduce`
+    /// runs for its report, centred the same way), before any `--vary`.
+    #[arg(long)]
+    robustness: bool,
     /// Number of runs.
     #[arg(long, default_value_t = 100)]
     runs: usize,
@@ -104,21 +108,31 @@ fn controller_ids(keys: &[String]) -> Result<Vec<ControllerId>> {
 
 /// What a sweep (or a merge) writes.
 #[derive(Debug)]
-struct Outputs {
+pub(crate) struct Outputs {
     arguments: Value,
     controllers: Vec<ControllerId>,
     keys: Vec<String>,
     rows: Vec<Row>,
 }
 
+/// A sweep's files, rendered: `sweep.csv`, `sweep.json` and the data of `sweep.html`.
+#[derive(Debug)]
+pub(crate) struct Rendered {
+    /// `sweep.csv`.
+    pub(crate) csv: Vec<u8>,
+    /// `sweep.json`.
+    pub(crate) json: String,
+    /// What `sweep.html` and the report's robustness section show.
+    pub(crate) data: SweepData,
+}
+
 impl Outputs {
-    /// Writes sweep.csv, sweep.json and sweep.html into `out`, committed together.
-    fn write(&self, out: &Path, inputs: &[&Path]) -> Result<()> {
-        fuzzymap_output::check_distinct(&[out], inputs)?;
+    /// Renders sweep.csv, sweep.json and the page's data.
+    pub(crate) fn render(&self) -> Result<Rendered> {
         let metrics = table::metric_names()?;
         let csv = table::write_csv(&self.rows, &self.keys, &metrics)?;
         let keys: Vec<String> = self.controllers.iter().map(|c| c.key().into()).collect();
-        let summary = table::summary_json(&self.arguments, &keys, &self.rows, &metrics)?;
+        let json = table::summary_json(&self.arguments, &keys, &self.rows, &metrics)?;
         let labels: Vec<(String, String)> = self
             .controllers
             .iter()
@@ -137,13 +151,20 @@ impl Outputs {
             &self.rows,
             &metrics,
         );
-        let html = fuzzymap_report::sweep_html(&data)?;
+        Ok(Rendered { csv, json, data })
+    }
+
+    /// Writes sweep.csv, sweep.json and sweep.html into `out`, committed together.
+    fn write(&self, out: &Path, inputs: &[&Path]) -> Result<()> {
+        fuzzymap_output::check_distinct(&[out], inputs)?;
+        let r = self.render()?;
+        let html = fuzzymap_report::sweep_html(&r.data)?;
         let mut dir = OutputDir::claim(out, "sweep")?;
-        dir.write("sweep.csv", &csv)?;
-        dir.write("sweep.json", summary.as_bytes())?;
+        dir.write("sweep.csv", &r.csv)?;
+        dir.write("sweep.json", r.json.as_bytes())?;
         dir.write("sweep.html", html.as_bytes())?;
         dir.commit()?;
-        for f in fuzzymap_report::sweep_findings(&data) {
+        for f in fuzzymap_report::sweep_findings(&r.data) {
             outln!("{f}");
         }
         outln!(
@@ -154,6 +175,44 @@ impl Outputs {
     }
 }
 
+/// Sweeps `setup` (its maps trained) over `vary`: the nominal rows, then runs `0..runs` (those
+/// of `shard` only, if given), with the arguments sweep.json records.
+pub(crate) fn sweep(
+    setup: &Setup<'_>,
+    vary: &[Vary],
+    runs: usize,
+    seed: u64,
+    shard: Option<(usize, usize)>,
+) -> Outputs {
+    let chosen: Vec<usize> = (0..runs)
+        .filter(|r| shard.map_or(true, |(k, n)| r % n == k))
+        .collect();
+    let mut rows = setup.nominal();
+    rows.extend(setup.sweep(vary, seed, &chosen));
+    let mut arguments = json!({
+        "experiment": setup.source,
+        "runs": runs,
+        "seed": seed,
+        "controllers": setup.controllers.iter().map(|c| c.key()).collect::<Vec<_>>(),
+        "vary": vary.iter().map(|v| v.text.clone()).collect::<Vec<_>>(),
+    });
+    let follow: Vec<String> = vary.iter().flat_map(Vary::follower_texts).collect();
+    if let Some(o) = arguments.as_object_mut() {
+        if !follow.is_empty() {
+            o.insert("follow".into(), follow.into());
+        }
+        if let Some((k, n)) = shard {
+            o.insert("shard".into(), format!("{k}/{n}").into());
+        }
+    }
+    Outputs {
+        arguments,
+        controllers: setup.controllers.clone(),
+        keys: vary.iter().map(|v| v.key.clone()).collect(),
+        rows,
+    }
+}
+
 /// Runs `fuzzymap sweep` (or `fuzzymap sweep merge`).
 pub(crate) fn run(args: Args) -> Result<ExitCode> {
     if let Some(Command::Merge(m)) = args.command {
@@ -161,13 +220,12 @@ pub(crate) fn run(args: Args) -> Result<ExitCode> {
     }
     let a = args.run;
     let out = a.out.as_deref().context("--out DIR is required")?;
-    let vary = a
+    let mut vary = a
         .vary
         .iter()
         .map(|v| Vary::parse(v))
-        .collect::<Result<Vec<_>>>()?;
+        .collect::<Result<Vec<_>, _>>()?;
     let controllers = controller_ids(&a.controllers)?;
-    runs::check_map_keys(&vary, &controllers)?;
     let shard = a.shard.as_deref().map(parse_shard).transpose()?;
     let (text, source) = match &a.experiment {
         Some(p) => (
@@ -179,40 +237,28 @@ pub(crate) fn run(args: Args) -> Result<ExitCode> {
             experiment::PAPER_SOURCE.into(),
         ),
     };
-    let mut setup = runs::Setup {
+    let base = a.experiment.as_deref().and_then(Path::parent);
+    // The unvaried experiment must load: a typo is an error, not N failed rows.
+    let exp = experiment::parse(&text, &source, base)?;
+    if a.robustness {
+        let Some(r) = &exp.robustness else {
+            bail!("--robustness: {source} has no [robustness] table");
+        };
+        vary.splice(0..0, r.vary.iter().cloned());
+    }
+    runs::check_map_keys(&vary, &controllers)?;
+    // Each key must be one the experiment knows: checked on run 0's sample.
+    experiment::apply_overrides(&text, &experiment::sweep_overrides(&vary, a.seed, 0))
+        .with_context(|| format!("{source}: --vary"))?;
+    let mut setup = Setup {
         text,
-        source: source.clone(),
-        base: a.experiment.as_deref().and_then(Path::parent),
-        controllers: controllers.clone(),
+        source,
+        base,
+        controllers,
         maps: Default::default(),
     };
-    // The unvaried experiment must load: a typo is an error, not N failed rows.
-    experiment::parse(&setup.text, &setup.source, setup.base)?;
-    // Each key must be one the experiment knows: checked on run 0's sample.
-    experiment::apply_overrides(&setup.text, &dist::overrides(&vary, a.seed, 0))
-        .with_context(|| format!("{source}: --vary"))?;
     setup.train()?;
-    let runs: Vec<usize> = (0..a.runs)
-        .filter(|r| shard.map_or(true, |(k, n)| r % n == k))
-        .collect();
-    let mut rows = setup.nominal();
-    rows.extend(setup.sweep(&vary, a.seed, &runs));
-    let mut arguments = json!({
-        "experiment": source,
-        "runs": a.runs,
-        "seed": a.seed,
-        "controllers": controllers.iter().map(|c| c.key()).collect::<Vec<_>>(),
-        "vary": vary.iter().map(|v| v.text.clone()).collect::<Vec<_>>(),
-    });
-    if let (Some((k, n)), Some(o)) = (shard, arguments.as_object_mut()) {
-        o.insert("shard".into(), format!("{k}/{n}").into());
-    }
-    let outputs = Outputs {
-        arguments,
-        controllers,
-        keys: vary.iter().map(|v| v.key.clone()).collect(),
-        rows,
-    };
+    let outputs = sweep(&setup, &vary, a.runs, a.seed, shard);
     let inputs: Vec<&Path> = a.experiment.iter().map(PathBuf::as_path).collect();
     outputs.write(out, &inputs)?;
     Ok(ExitCode::SUCCESS)

@@ -6,27 +6,28 @@ use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{bail, Result};
-use fuzzymap_experiment::{self as experiment, ControllerId, Override};
+use fuzzymap_experiment::{
+    self as experiment, sample_text, sweep_overrides, ControllerId, Override, Vary,
+};
 use fuzzymap_mapping::MapSet;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use super::dist::{overrides, value_text, Vary};
 use super::table::{flat_metrics, Row};
 
 /// The experiment a sweep varies and the maps its FMT controllers use.
 #[derive(Debug)]
-pub(super) struct Setup<'a> {
+pub(crate) struct Setup<'a> {
     /// The experiment file's text (or the embedded paper experiment).
-    pub(super) text: String,
+    pub(crate) text: String,
     /// Its name in messages and sweep.json.
-    pub(super) source: String,
+    pub(crate) source: String,
     /// Where relative file names in it resolve.
-    pub(super) base: Option<&'a Path>,
+    pub(crate) base: Option<&'a Path>,
     /// The controllers.
-    pub(super) controllers: Vec<ControllerId>,
+    pub(crate) controllers: Vec<ControllerId>,
     /// The maps of each controller, trained once on the unvaried experiment.
-    pub(super) maps: BTreeMap<&'static str, MapSet>,
+    pub(crate) maps: BTreeMap<&'static str, MapSet>,
 }
 
 /// The sections whose keys change what the fuzzy maps are trained on.
@@ -73,7 +74,7 @@ impl Setup<'_> {
 
     /// One run: the experiment with `ovr`, every controller on it.
     fn run(&self, run: Option<usize>, ovr: &[Override]) -> Vec<Row> {
-        let samples: Vec<String> = ovr.iter().map(|o| value_text(&o.value)).collect();
+        let samples: Vec<String> = ovr.iter().map(|o| sample_text(&o.value)).collect();
         let row = |c: ControllerId, status: &str, metrics: Vec<String>, reason: String| Row {
             run,
             controller: c.key().to_owned(),
@@ -131,7 +132,7 @@ impl Setup<'_> {
         let rows: Vec<Vec<Row>> = runs
             .par_iter()
             .map(|&r| {
-                let rows = self.run(Some(r), &overrides(vary, seed, r));
+                let rows = self.run(Some(r), &sweep_overrides(vary, seed, r));
                 bar.inc(1);
                 rows
             })
