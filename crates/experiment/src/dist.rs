@@ -268,7 +268,10 @@ mod tests {
         let v = Vary::parse("plant.mass_scale=uniform:0.8:1.2").unwrap();
         assert_eq!(v.dist, Distribution::Uniform { lo: 0.8, hi: 1.2 });
         let v = Vary::parse("plant.coulomb_model=choice:tanh|sign").unwrap();
-        assert_eq!(v.dist, Distribution::Choice(vec!["tanh".into(), "sign".into()]));
+        assert_eq!(
+            v.dist,
+            Distribution::Choice(vec!["tanh".into(), "sign".into()])
+        );
         assert_eq!(
             Vary::parse("plant.noise_seed=seq:5").unwrap().dist,
             Distribution::Seq { start: 5 }

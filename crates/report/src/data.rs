@@ -36,6 +36,8 @@ pub struct ReportData {
     pub embedded_load: Option<crate::embedded::EmbeddedLoad>,
     /// Free-form remarks appended to the "differences from the paper" section.
     pub notes: Vec<String>,
+    /// The Monte-Carlo robustness sweep of the experiment's `[robustness]` table, if run.
+    pub robustness: Option<crate::robustness::RobustnessData>,
 }
 
 /// One closed-loop run of one controller (Sect. 6.1).

@@ -117,6 +117,20 @@ fn figure(out: &mut String, f: &Figure) {
     );
 }
 
+fn robustness(out: &mut String, r: &crate::robustness::Section) {
+    let _ = writeln!(out, "<h2 id=\"robustness\">{}</h2>", escape(&r.title));
+    for p in &r.intro {
+        let _ = writeln!(out, "<p>{}</p>", escape_code(p));
+    }
+    table(out, &r.table);
+    out.push_str("<ul>");
+    for f in &r.findings {
+        let _ = write!(out, "<li>{}</li>", escape_code(f));
+    }
+    out.push_str("</ul>\n");
+    figure(out, &r.figure);
+}
+
 /// The parts of the report, already computed.
 #[derive(Debug)]
 pub(crate) struct Parts<'a> {
@@ -132,6 +146,8 @@ pub(crate) struct Parts<'a> {
     pub(crate) embedded_verdict: &'a [String],
     pub(crate) settings: &'a Table,
     pub(crate) findings: &'a [String],
+    /// The robustness section, if the experiment has a `[robustness]` table.
+    pub(crate) robustness: Option<&'a crate::robustness::Section>,
 }
 
 /// Renders the whole HTML page.
@@ -144,9 +160,14 @@ pub(crate) fn render(p: &Parts<'_>) -> String {
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
          <title>{title}</title><style>{CSS}</style></head><body>\n<h1>{title}</h1>\n<nav>\
          <a href=\"#results\">Results</a><a href=\"#comparison\">Comparison</a>\
-         <a href=\"#figures\">Figures</a><a href=\"#maps\">Maps</a>\
+         <a href=\"#figures\">Figures</a>{}<a href=\"#maps\">Maps</a>\
          <a href=\"#stability\">Stability</a><a href=\"#load\">Load</a>\
          <a href=\"#settings\">Settings</a></nav>\n<p>{}</p>\n",
+        if p.robustness.is_some() {
+            "<a href=\"#robustness\">Robustness</a>"
+        } else {
+            ""
+        },
         escape_code(crate::REGENERATE)
     );
     out.push_str("<h2 id=\"results\">Tracking performance (§6.1)</h2>\n");
@@ -160,6 +181,9 @@ pub(crate) fn render(p: &Parts<'_>) -> String {
     out.push_str("</ul>\n<h2 id=\"figures\">Figures</h2>\n");
     for f in p.figures {
         figure(&mut out, f);
+    }
+    if let Some(r) = p.robustness {
+        robustness(&mut out, r);
     }
     out.push_str("<h2 id=\"maps\">Mapping errors (Tables 3–5)</h2>\n");
     for t in p.maps {

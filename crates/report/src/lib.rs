@@ -10,6 +10,7 @@ mod html;
 mod ideal;
 mod markdown;
 mod plot;
+mod robustness;
 mod sweep;
 mod tables;
 mod text;
@@ -26,6 +27,7 @@ pub use embedded::{EmbeddedCore, EmbeddedLoad, EmbeddedLoadRow, EmbeddedRole};
 pub use error::{ReportError, Result};
 pub use figures::{figures, Figure};
 pub use html::escape;
+pub use robustness::RobustnessData;
 pub use sweep::{sweep_findings, sweep_html, SweepController, SweepData};
 pub use tables::Table;
 
@@ -90,6 +92,7 @@ pub fn render(data: &ReportData) -> Result<Report> {
         .map_or_else(Vec::new, embedded::EmbeddedLoad::verdict);
     let settings = tables::settings(data);
     let findings = findings::findings(data);
+    let robustness = robustness::section(data)?;
     let parts = html::Parts {
         data,
         figures: &figures,
@@ -101,6 +104,7 @@ pub fn render(data: &ReportData) -> Result<Report> {
         embedded_verdict: &embedded_verdict,
         settings: &settings,
         findings: &findings,
+        robustness: robustness.as_ref(),
     };
     let html = html::render(&parts);
     let markdown = markdown::render(&parts);

@@ -57,6 +57,21 @@ pub(crate) fn render(p: &Parts<'_>) -> String {
     for f in p.figures {
         let _ = writeln!(out, "- **{}**: {}", f.title, f.caption);
     }
+    if let Some(r) = p.robustness {
+        let _ = writeln!(out, "\n## {}\n", r.title);
+        for p in &r.intro {
+            let _ = writeln!(out, "{p}\n");
+        }
+        table(&mut out, &r.table);
+        for f in &r.findings {
+            let _ = writeln!(out, "- {f}");
+        }
+        let _ = writeln!(
+            out,
+            "\n{} (in `report.html`): {}",
+            r.figure.title, r.figure.caption
+        );
+    }
     out.push_str("\n## Mapping errors (Tables 3–5)\n\n");
     for t in p.maps {
         table(&mut out, t);

@@ -2,15 +2,17 @@
 //! main metric per controller, each metric against each varied key, a statistics table and
 //! findings computed from the data. Self-contained HTML with inline SVG.
 
-mod plots;
+pub(crate) mod plots;
 
 use core::fmt::Write as _;
+
+use serde::Serialize;
 
 use crate::error::Result;
 use crate::html::escape;
 
 /// One controller's runs.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, Serialize)]
 pub struct SweepController {
     /// Key (`mbt`, `fmt_lowcost`).
     pub key: String,
@@ -30,7 +32,7 @@ pub struct SweepController {
 }
 
 /// Everything the sweep page shows.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, Serialize)]
 pub struct SweepData {
     /// Page title.
     pub title: String,
@@ -73,13 +75,13 @@ pub(crate) fn quantile(sorted: &[f64], p: f64) -> f64 {
     }
 }
 
-fn sorted(v: &[f64]) -> Vec<f64> {
+pub(crate) fn sorted(v: &[f64]) -> Vec<f64> {
     let mut s: Vec<f64> = v.iter().copied().filter(|x| !x.is_nan()).collect();
     s.sort_by(f64::total_cmp);
     s
 }
 
-fn mean(v: &[f64]) -> f64 {
+pub(crate) fn mean(v: &[f64]) -> f64 {
     v.iter().sum::<f64>() / v.len() as f64
 }
 
@@ -104,20 +106,15 @@ fn correlation(x: &[f64], y: &[f64]) -> Option<f64> {
     (sxx > 0.0 && syy > 0.0).then(|| sxy / (sxx * syy).sqrt())
 }
 
-fn fmt_value(metric: &str, v: f64) -> String {
+pub(crate) fn fmt_value(metric: &str, v: f64) -> String {
     let (u, f) = unit(metric);
     format!("{:.4} {u}", v * f).trim_end().to_owned()
 }
 
-/// Findings on the first main metric, stated from the data: lowest mean, least degradation
-/// from the nominal value, the worst case, failures, the most influential key.
-pub fn sweep_findings(data: &SweepData) -> Vec<String> {
-    let Some(metric) = data.metrics.first() else {
-        return Vec::new();
-    };
-    let mut out = Vec::new();
-    let stats: Vec<(&SweepController, f64, f64, usize)> = data
-        .controllers
+/// The statistics of the first main metric per controller that finished runs: (controller,
+/// mean, max, run of the max).
+pub(crate) fn first_metric_stats(data: &SweepData) -> Vec<(&SweepController, f64, f64, usize)> {
+    data.controllers
         .iter()
         .filter_map(|c| {
             let v = c.values.first()?;
@@ -129,7 +126,60 @@ pub fn sweep_findings(data: &SweepData) -> Vec<String> {
                 .map(|(i, x)| (i, *x))?;
             (!s.is_empty()).then(|| (c, mean(&s), max, c.runs.get(imax).copied().unwrap_or(0)))
         })
-        .collect();
+        .collect()
+}
+
+/// The mean of the first main metric over its nominal value per controller (nominal > 0):
+/// (controller, ratio, nominal).
+pub(crate) fn degradation(data: &SweepData) -> Vec<(&SweepController, f64, f64)> {
+    first_metric_stats(data)
+        .into_iter()
+        .filter_map(|(c, m, _, _)| {
+            let n = c.nominal.first().copied().flatten()?;
+            (n > 0.0).then_some((c, m / n, n))
+        })
+        .collect()
+}
+
+/// Per controller, the varied key whose samples correlate most (|Pearson r|) with the first
+/// main metric, and r.
+pub(crate) fn strongest_keys(data: &SweepData) -> Vec<(&SweepController, &str, f64)> {
+    data.controllers
+        .iter()
+        .filter_map(|c| {
+            let v = c.values.first()?;
+            data.keys
+                .iter()
+                .zip(&c.samples)
+                .filter_map(|(k, x)| Some((k.as_str(), correlation(x, v)?)))
+                .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+                .map(|(k, r)| (c, k, r))
+        })
+        .collect()
+}
+
+/// Findings on the first main metric, stated from the data: lowest mean, least degradation
+/// from the nominal value, the worst case, failures, the most influential key.
+pub fn sweep_findings(data: &SweepData) -> Vec<String> {
+    let mut out = overview_findings(data);
+    if let Some(metric) = data.metrics.first() {
+        for (c, k, r) in strongest_keys(data) {
+            out.push(format!(
+                "{}: {metric} follows {k} most (Pearson r = {r:.2}).",
+                c.label
+            ));
+        }
+    }
+    out
+}
+
+/// The findings of [`sweep_findings`] but the per-controller keys.
+pub(crate) fn overview_findings(data: &SweepData) -> Vec<String> {
+    let Some(metric) = data.metrics.first() else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    let stats = first_metric_stats(data);
     if let Some((c, m, _, _)) = stats.iter().min_by(|a, b| a.1.total_cmp(&b.1)) {
         out.push(format!(
             "Lowest mean {metric}: {} ({}).",
@@ -137,13 +187,7 @@ pub fn sweep_findings(data: &SweepData) -> Vec<String> {
             fmt_value(metric, *m)
         ));
     }
-    let ratios: Vec<(&SweepController, f64, f64)> = stats
-        .iter()
-        .filter_map(|(c, m, _, _)| {
-            let n = c.nominal.first().copied().flatten()?;
-            (n > 0.0).then_some((*c, m / n, n))
-        })
-        .collect();
+    let ratios = degradation(data);
     if let Some((c, r, n)) = ratios.iter().min_by(|a, b| a.1.total_cmp(&b.1)) {
         let others: Vec<String> = ratios
             .iter()
@@ -187,21 +231,6 @@ pub fn sweep_findings(data: &SweepData) -> Vec<String> {
     } else {
         format!("Failed runs: {}.", failed.join(", "))
     });
-    for c in &data.controllers {
-        let Some(v) = c.values.first() else { continue };
-        let best = data
-            .keys
-            .iter()
-            .zip(&c.samples)
-            .filter_map(|(k, x)| Some((k, correlation(x, v)?)))
-            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
-        if let Some((k, r)) = best {
-            out.push(format!(
-                "{}: {metric} follows {k} most (Pearson r = {r:.2}).",
-                c.label
-            ));
-        }
-    }
     out
 }
 

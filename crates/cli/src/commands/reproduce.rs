@@ -6,6 +6,7 @@ mod context;
 mod maps;
 mod output;
 mod progress;
+mod robustness;
 mod runs;
 
 use std::path::{Path, PathBuf};
@@ -107,6 +108,7 @@ struct Results<'a> {
     load: Option<fuzzymap_report::LoadTable>,
     embedded_load: Option<fuzzymap_report::EmbeddedLoad>,
     notes: Vec<String>,
+    robustness: Option<fuzzymap_report::RobustnessData>,
 }
 
 /// The report's data: filled here, in one place, from the experiment and the results.
@@ -147,6 +149,7 @@ fn report_data(r: Results<'_>) -> Result<ReportData> {
         load: r.load,
         embedded_load: r.embedded_load,
         notes: r.notes,
+        robustness: r.robustness,
     })
 }
 
@@ -216,7 +219,8 @@ pub(crate) fn reproduce(
     } else {
         Some(setup.ideal_simulator()?)
     };
-    let progress = Progress::new(if ideal_sim.is_some() { 6 } else { 5 });
+    let steps = 5 + u64::from(ideal_sim.is_some()) + u64::from(setup.robustness.is_some());
+    let progress = Progress::new(steps);
     let arm = Arm::new(setup.arm)?;
 
     progress.step("training the fuzzy maps");
@@ -247,6 +251,16 @@ pub(crate) fn reproduce(
         None => None,
     };
 
+    let robust = match &setup.robustness {
+        Some(r) => {
+            progress.step(&format!("robustness: {} runs of [robustness]", r.runs));
+            let done = robustness::run(setup, &trained.maps)?;
+            progress.done();
+            done
+        }
+        None => None,
+    };
+
     progress.step("counting and timing one step of every controller");
     let mut notes = Vec::new();
     let load = measure_load(setup, &trained.maps, embedded_load.is_none(), &mut notes);
@@ -265,6 +279,7 @@ pub(crate) fn reproduce(
         load,
         embedded_load,
         notes,
+        robustness: robust.as_ref().map(|r| r.data.clone()),
     })?;
     let report = render(&data)?;
     let out = output::Outputs {
@@ -274,6 +289,7 @@ pub(crate) fn reproduce(
         runs: &done,
         ideal_runs: ideal_runs.as_deref(),
         report: &report,
+        robustness: robust.as_ref().map(|r| &r.files),
     };
     output::write_dir(out_dir, &out)?;
     progress.done();

@@ -24,7 +24,7 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
 
 /// Box plot of main metric `m`: box p25–p75, median line, whiskers p5–p95, dots beyond, a
 /// black cross at the nominal value.
-pub(super) fn box_plot(data: &SweepData, m: usize) -> Result<String> {
+pub(crate) fn box_plot(data: &SweepData, m: usize) -> Result<String> {
     let metric = &data.metrics[m];
     let id = format!("sweep-box-{metric}");
     let (u, f) = unit(metric);

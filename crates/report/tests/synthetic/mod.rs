@@ -268,6 +268,7 @@ pub(crate) fn data() -> ReportData {
         load: None,
         embedded_load: None,
         notes: vec!["A note with <markup> & \"quotes\".".into()],
+        robustness: None,
     }
 }
 

@@ -23,6 +23,8 @@ pub(super) struct Outputs<'a> {
     /// The same controllers on the ideal plant, when the experiment's plant is not ideal.
     pub(super) ideal_runs: Option<&'a [Run]>,
     pub(super) report: &'a Report,
+    /// The `[robustness]` sweep's sweep.csv and sweep.json, if the experiment has the table.
+    pub(super) robustness: Option<&'a crate::commands::sweep::Rendered>,
 }
 
 /// `summary.json`: `{"experiment", "controllers", "maps", "stability"}` (issue 5's schema;
@@ -81,6 +83,13 @@ pub(super) fn write_dir(mut out: OutputDir, o: &Outputs<'_>) -> Result<()> {
     out.write(maps.join("mapping.json"), (mapping + "\n").as_bytes())?;
     out.write("report.html", o.report.html.as_bytes())?;
     out.write("report.md", o.report.markdown.as_bytes())?;
+    if let Some(r) = o.robustness {
+        out.write(Path::new("robustness").join("sweep.csv"), &r.csv)?;
+        out.write(
+            Path::new("robustness").join("sweep.json"),
+            r.json.as_bytes(),
+        )?;
+    }
     out.commit()?;
     Ok(())
 }
