@@ -7,4 +7,5 @@ mod issue_11_ignored_settings;
 mod load;
 mod mapping_section;
 mod overrides;
+mod robustness;
 mod tables;
