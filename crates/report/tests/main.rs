@@ -1,5 +1,6 @@
 //! Integration tests of fuzzymap-report (one binary).
 
 mod report;
+mod robustness;
 mod side_by_side;
 mod synthetic;
