@@ -7,6 +7,7 @@ mod eval;
 mod export;
 mod hostile;
 mod ideal_plant;
+mod issue_12_robustness;
 mod messages;
 mod outputs;
 mod report_text;
