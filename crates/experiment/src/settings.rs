@@ -45,6 +45,22 @@ fn sensor_text(c: &SimConfig) -> String {
     }
 }
 
+/// `v` rounded to 6 significant digits, trailing zeros dropped (`1.89171`, `13.6301`,
+/// `0.02`), as the report prints the plant's differences: the fitted friction of a calibrated
+/// file carries 17 digits the settings need not repeat.
+fn sig6(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let decimals = (5.0 - v.abs().log10().floor()).max(0.0) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_owned()
+    } else {
+        s
+    }
+}
+
 fn plant_text(arm: &ArmParams<f64>, sim: &Simulator) -> String {
     let p = sim.plant().arm().params();
     let same = p == arm;
@@ -54,27 +70,31 @@ fn plant_text(arm: &ArmParams<f64>, sim: &Simulator) -> String {
     } else {
         format!(
             "scaled: m1 {} kg, i1 {} kg m², μ1 {} N m s/rad; {}",
-            p.m1,
-            p.i1,
-            p.mu1,
+            sig6(p.m1),
+            sig6(p.i1),
+            sig6(p.mu1),
             rotor(p.rotor)
         )
     };
     if c[0] > 0.0 || c[1] > 0.0 {
-        s.push_str(&format!("; Coulomb friction {} / {} N m", c[0], c[1]));
+        s.push_str(&format!(
+            "; Coulomb friction {} / {} N m",
+            sig6(c[0]),
+            sig6(c[1])
+        ));
     }
     let f = sim.plant().friction();
     if f.has_stribeck() {
         s.push_str(&format!(
             "; Stribeck: static friction {} / {} N m, v_s {} / {} rad/s",
-            f.static_nm[0],
-            f.static_nm[1],
-            f.stribeck_velocity_rad_s[0],
-            f.stribeck_velocity_rad_s[1]
+            sig6(f.static_nm[0]),
+            sig6(f.static_nm[1]),
+            sig6(f.stribeck_velocity_rad_s[0]),
+            sig6(f.stribeck_velocity_rad_s[1])
         ));
     }
     if let Some(t) = sim.plant().actuator().time_constant_s() {
-        s.push_str(&format!("; actuator lag {t} s"));
+        s.push_str(&format!("; actuator lag {} s", sig6(t)));
     }
     s
 }
@@ -155,4 +175,20 @@ pub(crate) fn settings(
         ),
         ("sensor".into(), sensor_text(c)),
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sig6;
+
+    #[test]
+    fn six_significant_digits() {
+        assert_eq!(sig6(1.891_710_805_873_049_8), "1.89171");
+        assert_eq!(sig6(13.630_054_934_811_178), "13.6301");
+        assert_eq!(sig6(0.02), "0.02");
+        assert_eq!(sig6(11.4), "11.4");
+        assert_eq!(sig6(123_456_789.0), "123456789");
+        assert_eq!(sig6(0.000_123_456_78), "0.000123457");
+        assert_eq!(sig6(0.0), "0");
+    }
 }
