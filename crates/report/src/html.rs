@@ -21,7 +21,7 @@ flex:1 1 440px;max-width:590px;min-width:0;border:1px solid #eee}.pair svg{flex:
 width:100%}.block{display:flex;flex-wrap:wrap;gap:6px;flex:0 0 100%;min-width:0}\
 figcaption{font-size:.92em;color:#333;margin-top:.4em}\
 @media (max-width:600px){body{padding:0 .4em}figure{margin:1em 0 1.6em}}\
-nav a{margin-right:1em}code{background:#f5f5f5;padding:0 .2em}";
+nav a{margin-right:1em}code{background:#f5f5f5;padding:0 .2em;overflow-wrap:anywhere}";
 
 /// Escapes `&`, `<`, `>`, `"` and `'` for HTML text and attribute values.
 pub fn escape(s: &str) -> String {

@@ -218,6 +218,42 @@ fn driving_keys(s: &SweepData) -> Option<String> {
     ))
 }
 
+/// Label size of the box plots (px at full width; ≥ 10 px at a 400 px phone's width).
+const FONT_PX: u32 = 17;
+
+/// `s` with each controller's key replaced by its short tag (`FMT-lc`), for the plots' axis.
+fn tagged(data: &ReportData, s: &SweepData) -> SweepData {
+    let mut t = s.clone();
+    for c in &mut t.controllers {
+        if let Some(r) = data.controllers.iter().find(|r| r.name == c.key) {
+            c.key.clone_from(&r.tag);
+        }
+    }
+    t
+}
+
+/// The first main metric of `s` over each controller's nominal value (controllers without a
+/// nominal value > 0 are left out).
+fn relative(s: &SweepData) -> SweepData {
+    let metric = s.metrics.first().cloned().unwrap_or_default();
+    SweepData {
+        metrics: vec![format!("{metric} / nominal")],
+        controllers: s
+            .controllers
+            .iter()
+            .filter_map(|c| {
+                let n = c.nominal.first().copied().flatten().filter(|n| *n > 0.0)?;
+                Some(SweepController {
+                    nominal: vec![Some(1.0)],
+                    values: vec![c.values.first()?.iter().map(|v| v / n).collect()],
+                    ..c.clone()
+                })
+            })
+            .collect(),
+        ..s.clone()
+    }
+}
+
 /// The section, when the report has a robustness sweep whose metrics include the RMS error.
 ///
 /// # Errors
@@ -233,16 +269,19 @@ pub(crate) fn section(data: &ReportData) -> Result<Option<Section>> {
     if r.sweep.metrics.first().map(String::as_str) != Some("rms_error_m") {
         return Ok(None);
     }
-    let svgs = metrics
+    let tagged = tagged(data, &r.sweep);
+    let mut svgs = metrics
         .iter()
-        .map(|&m| plots::box_plot(&r.sweep, m))
+        .map(|&m| plots::box_plot_sized(&tagged, m, FONT_PX))
         .collect::<Result<Vec<_>>>()?;
+    svgs.push(plots::box_plot_sized(&relative(&tagged), 0, FONT_PX)?);
     let figure = Figure {
         id: "fig-robustness".into(),
         title: "Robustness — the error of each controller over the runs".into(),
         caption: format!(
             "{} runs per controller: box p25–p75, line p50, whiskers p5–p95, dots beyond, × the \
-             nominal run (the unperturbed experiment).",
+             nominal run (the unperturbed experiment). The third panel divides each run's RMS \
+             error by the controller's nominal one: how much each law degrades.",
             r.runs
         ),
         svgs,

@@ -83,7 +83,11 @@ fn the_section_has_its_table_plots_and_command() {
     assert!(html.contains("<h2 id=\"robustness\">Robustness: ±20 % inertia, 0–2 N·m Coulomb</h2>"));
     assert!(html.contains("href=\"#robustness\""));
     assert!(html.contains("id=\"tab-robustness\"") && html.contains("id=\"fig-robustness\""));
-    assert_eq!(html.matches("Box plot of").count(), 2, "RMS and max error");
+    assert_eq!(
+        html.matches("Box plot of").count(),
+        3,
+        "RMS and max error, RMS over nominal"
+    );
     assert!(html.contains("--runs 400"), "the larger sweep's command");
     assert!(!html.contains("http"), "self-contained");
     let md = markdown_section(0.06);

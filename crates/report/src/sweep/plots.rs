@@ -24,7 +24,13 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
 
 /// Box plot of main metric `m`: box p25–p75, median line, whiskers p5–p95, dots beyond, a
 /// black cross at the nominal value.
-pub(crate) fn box_plot(data: &SweepData, m: usize) -> Result<String> {
+pub(super) fn box_plot(data: &SweepData, m: usize) -> Result<String> {
+    box_plot_sized(data, m, 12)
+}
+
+/// [`box_plot`] with labels of `font` px (12 on the sweep page; larger in the report, whose
+/// figures scale down to a phone's width).
+pub(crate) fn box_plot_sized(data: &SweepData, m: usize, font: u32) -> Result<String> {
     let metric = &data.metrics[m];
     let id = format!("sweep-box-{metric}");
     let (u, f) = unit(metric);
@@ -52,10 +58,10 @@ pub(crate) fn box_plot(data: &SweepData, m: usize) -> Result<String> {
         let root = SVGBackend::with_string(&mut buf, SIZE).into_drawing_area();
         root.fill(&WHITE).map_err(&e)?;
         let mut chart = ChartBuilder::on(&root)
-            .caption(format!("{metric} per controller"), (FONT, 16))
+            .caption(format!("{metric} per controller"), (FONT, font + 4))
             .margin(8)
-            .x_label_area_size(30)
-            .y_label_area_size(60)
+            .x_label_area_size(30 * font / 12)
+            .y_label_area_size(60 * font / 12)
             .build_cartesian_2d(-0.5..(n as f64 - 0.5), lo..hi)
             .map_err(&e)?;
         let labels: Vec<&str> = data.controllers.iter().map(|c| c.key.as_str()).collect();
@@ -73,8 +79,12 @@ pub(crate) fn box_plot(data: &SweepData, m: usize) -> Result<String> {
                     String::new()
                 }
             })
-            .y_desc(format!("{metric} ({u})"))
-            .label_style((FONT, 12))
+            .y_desc(if u.is_empty() {
+                metric.clone()
+            } else {
+                format!("{metric} ({u})")
+            })
+            .label_style((FONT, font))
             .draw()
             .map_err(&e)?;
         for (i, v) in cols.iter().enumerate() {
