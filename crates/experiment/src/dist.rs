@@ -204,9 +204,12 @@ impl Vary {
     pub fn follower_texts(&self) -> Vec<String> {
         self.followers
             .iter()
-            .map(|f| match (f.factor, f.offset) {
-                (a, b) if b == 0.0 => format!("{} = {a} × {}", f.key, self.key),
-                (a, b) => format!("{} = {a} × {} + {b}", f.key, self.key),
+            .map(|f| {
+                if f.offset == 0.0 {
+                    format!("{} = {} × {}", f.key, f.factor, self.key)
+                } else {
+                    format!("{} = {} × {} + {}", f.key, f.factor, self.key, f.offset)
+                }
             })
             .collect()
     }

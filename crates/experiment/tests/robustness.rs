@@ -72,7 +72,7 @@ fn a_calibrated_plant_is_the_centre_and_static_friction_follows() {
         if c >= 1.0 {
             assert!(((lo + hi) / 2.0 - c).abs() < 1e-12, "{lo} {hi} about {c}");
         } else {
-            assert_eq!(lo, 0.0);
+            assert_eq!(lo.to_bits(), 0.0_f64.to_bits());
         }
         assert_eq!(v.followers.len(), 1);
         assert_eq!(v.followers[0].key, format!("plant.static_friction_nm[{j}]"));

@@ -188,7 +188,6 @@ fn fuzzy_against_model(data: &ReportData, r: &RobustnessData) -> Option<String> 
 fn driving_keys(s: &SweepData) -> Option<String> {
     let strongest = sweep::strongest_keys(s);
     let mut keys: Vec<&str> = strongest.iter().map(|(_, k, _)| *k).collect();
-    keys.dedup();
     keys.sort_unstable();
     keys.dedup();
     let mut groups: Vec<(usize, String)> = keys
@@ -210,7 +209,7 @@ fn driving_keys(s: &SweepData) -> Option<String> {
     if groups.is_empty() {
         return None;
     }
-    groups.sort_by(|a, b| b.0.cmp(&a.0));
+    groups.sort_by_key(|g| core::cmp::Reverse(g.0));
     let parts: Vec<String> = groups.into_iter().map(|(_, g)| g).collect();
     Some(format!(
         "The varied key that drives the RMS error most (largest |Pearson r| over the runs): {}.",
