@@ -9,7 +9,7 @@ use serde_json::Value;
 use crate::common::scratch;
 
 /// A short experiment: 2 s of Eq. 19 and 2 training epochs per map.
-const SHORT: &str = r#"
+pub(crate) const SHORT: &str = r#"
 [trajectory]
 kind = "eq19"
 duration_s = 2.0

@@ -8,28 +8,10 @@ use std::process::{Command, Output};
 use serde_json::Value;
 
 use crate::common::scratch;
+use crate::ideal_plant::SHORT;
 
-/// 1 s of Eq. 19, 2 epochs per map, a friction plant (Coulomb and Stribeck, as calibrated).
-const SHORT: &str = r#"
-[trajectory]
-kind = "eq19"
-duration_s = 1.0
-
-[mapping.jt]
-epochs = 2
-[mapping.jt_2d]
-epochs = 2
-[mapping.bjinv_accurate]
-epochs = 2
-[mapping.bjinv_lowcost]
-epochs = 2
-[mapping.structured]
-epochs = 2
-
-[plant]
-coulomb_nm = [1.5, 0.5]
-static_friction_nm = [2.25, 1.0]
-"#;
+/// A friction plant (Coulomb and Stribeck, as calibrated).
+const PLANT: &str = "[plant]\ncoulomb_nm = [1.5, 0.5]\nstatic_friction_nm = [2.25, 1.0]\n";
 
 const TABLE: &str = r#"
 [robustness]
@@ -57,8 +39,8 @@ fn fuzzymap(args: &[&str], exp: &Path, out: &Path) -> Output {
 fn reproduce_answers_the_robustness_question_from_its_sweep() {
     let dir = scratch("issue_12_robustness");
     let (with, without) = (dir.join("with.toml"), dir.join("without.toml"));
-    std::fs::write(&with, format!("{SHORT}{TABLE}")).unwrap();
-    std::fs::write(&without, SHORT).unwrap();
+    std::fs::write(&with, format!("{SHORT}{PLANT}{TABLE}")).unwrap();
+    std::fs::write(&without, format!("{SHORT}{PLANT}")).unwrap();
     fuzzymap(&["reproduce"], &with, &dir.join("a"));
     fuzzymap(&["reproduce"], &without, &dir.join("b"));
     let read = |p: &str| std::fs::read_to_string(dir.join(p)).unwrap();
