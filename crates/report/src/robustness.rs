@@ -127,31 +127,40 @@ fn degrades_most(s: &SweepData) -> Option<String> {
     ))
 }
 
-/// Whether the fuzzy maps keep PD+MBT's robustness: each PD+FMT setup's worst and mean RMS
-/// error against PD+MBT's, with the report's verdict thresholds.
+/// Whether the fuzzy maps keep PD+MBT's robustness: how much each PD+FMT setup's RMS error
+/// grows from its nominal value (worst / nominal and mean / nominal) against how much
+/// PD+MBT's does, with the report's verdict thresholds; the worst cases beside.
 fn fuzzy_against_model(data: &ReportData, r: &RobustnessData) -> Option<String> {
-    let stats = sweep::first_metric_stats(&r.sweep);
-    let by_role = |want: ControllerRole| {
-        stats
-            .iter()
-            .filter(move |(c, ..)| role(data, c) == want)
-            .copied()
+    let growth = |c: &SweepController, mean: f64, max: f64| {
+        let n = c.nominal.first().copied().flatten().filter(|n| *n > 0.0)?;
+        Some((max / n, mean / n))
     };
-    let (mbt, mbt_mean, mbt_max, _) = by_role(ControllerRole::ModelBased).next()?;
-    let fuzzy: Vec<_> = by_role(ControllerRole::Fuzzy).collect();
+    let stats = sweep::first_metric_stats(&r.sweep);
+    let mut mbt = None;
+    let mut fuzzy = Vec::new();
+    for (c, mean, max, _) in stats {
+        let g = growth(c, mean, max);
+        match (role(data, c), g) {
+            (ControllerRole::ModelBased, Some(g)) if mbt.is_none() => mbt = Some((c, g, max)),
+            (ControllerRole::Fuzzy, Some(g)) => fuzzy.push((c, g, max)),
+            _ => {}
+        }
+    }
+    let (mbt, (mbt_worst, mbt_mean), mbt_max) = mbt?;
     if fuzzy.is_empty() {
         return None;
     }
     let mut worse = Vec::new();
     let mut each = Vec::new();
-    for (c, mean, max, _) in &fuzzy {
-        let (vw, pw) = compare(*max, mbt_max);
+    for (c, (worst, mean), max) in &fuzzy {
+        let (vw, _) = compare(*worst, mbt_worst);
         let (vm, _) = compare(*mean, mbt_mean);
+        let (_, phrase) = compare(*max, mbt_max);
         each.push(format!(
-            "{} worst {} ({pw} PD+MBT's), mean {}",
+            "{} {worst:.3}× and {mean:.3}× (worst {}, {phrase} {}'s)",
             c.label,
             mm(*max),
-            mm(*mean)
+            mbt.label
         ));
         if vw == Verdict::Worse || vm == Verdict::Worse {
             worse.push(c.label.clone());
@@ -159,27 +168,27 @@ fn fuzzy_against_model(data: &ReportData, r: &RobustnessData) -> Option<String> 
     }
     let verdict = if worse.is_empty() {
         format!(
-            "the fuzzy maps keep {}'s robustness: no map setup's worst-case or mean RMS error \
-             is worse than {}'s by more than {:.0} %",
+            "the fuzzy maps keep {}'s robustness: no map setup's RMS error grows from its \
+             nominal value by a factor more than {:.0} % above {}'s",
             mbt.label,
-            mbt.label,
-            ALIKE * 100.0
+            ALIKE * 100.0,
+            mbt.label
         )
     } else {
         format!(
-            "the fuzzy maps do not keep {}'s robustness with {}: worst-case or mean RMS error \
-             worse than {}'s by more than {:.0} %",
+            "the fuzzy maps do not keep {}'s robustness with {}: its RMS error grows from its \
+             nominal value by a factor more than {:.0} % above {}'s",
             mbt.label,
             and_list(&worse),
-            mbt.label,
-            ALIKE * 100.0
+            ALIKE * 100.0,
+            mbt.label
         )
     };
     Some(format!(
-        "PD+FMT against PD+MBT under the perturbations: {verdict} ({} worst {}, mean {}; {}).",
+        "PD+FMT against PD+MBT under the perturbations: {verdict} (worst / nominal and mean / \
+         nominal: {} {mbt_worst:.3}× and {mbt_mean:.3}× (worst {}); {}).",
         mbt.label,
         mm(mbt_max),
-        mm(mbt_mean),
         each.join("; ")
     ))
 }

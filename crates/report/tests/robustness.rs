@@ -33,6 +33,11 @@ fn controller(key: &str, label: &str, nominal: f64, growth: f64, inertia: f64) -
 /// pd, mbt, fmt_lowcost (the synthetic report's controllers); `fmt_growth`: how fast PD+FMT's
 /// error grows with the Coulomb level.
 fn robustness(fmt_growth: f64) -> RobustnessData {
+    robustness_with(2.8e-3, fmt_growth)
+}
+
+/// [`robustness`] with PD+FMT's nominal RMS error `fmt_nominal` (m).
+fn robustness_with(fmt_nominal: f64, fmt_growth: f64) -> RobustnessData {
     RobustnessData {
         description: "±20 % inertia, 0–2 N·m Coulomb".into(),
         vary: vec![
@@ -51,15 +56,25 @@ fn robustness(fmt_growth: f64) -> RobustnessData {
             controllers: vec![
                 controller("pd", "PD", 5e-3, 0.0, 0.5),
                 controller("mbt", "PD+MBT", 2.8e-3, 0.06, 0.0),
-                controller("fmt_lowcost", "PD+FMT (low cost)", 2.8e-3, fmt_growth, 0.0),
+                controller(
+                    "fmt_lowcost",
+                    "PD+FMT (low cost)",
+                    fmt_nominal,
+                    fmt_growth,
+                    0.0,
+                ),
             ],
         },
     }
 }
 
 fn markdown_section(fmt_growth: f64) -> String {
+    section_of(robustness(fmt_growth))
+}
+
+fn section_of(r: RobustnessData) -> String {
     let mut data = synthetic::data();
-    data.robustness = Some(robustness(fmt_growth));
+    data.robustness = Some(r);
     let report = render(&data).unwrap();
     let md = report.markdown;
     let start = md.find("## Robustness").expect("the section");
@@ -127,4 +142,15 @@ fn findings_follow_the_data() {
         );
     }
     assert_ne!(alike, worse);
+    // Robustness is the growth from the nominal error: a PD+FMT 10 % worse to begin with whose
+    // error grows as PD+MBT's keeps PD+MBT's robustness although its worst case is worse.
+    let offset = section_of(robustness_with(1.1 * 2.8e-3, 0.06));
+    assert!(
+        offset.contains("the fuzzy maps keep PD+MBT's robustness"),
+        "{offset}"
+    );
+    assert!(
+        offset.contains("(worst 3.440 mm, worse than PD+MBT's)"),
+        "{offset}"
+    );
 }
