@@ -62,6 +62,24 @@ fn html_has_every_figure_and_table() {
     }
 }
 
+/// An SVG's text stays ≥ 11 px at 1× and ≥ 10 px when the figure is `phone` px wide on a
+/// 400 px phone (each SVG is shown at most at its `width` and scales with the page).
+pub(crate) fn check_text_sizes(id: &str, svg: &str, phone: f64) {
+    let (shown, view) = widths(svg);
+    assert!(view > 0.0, "{id}: a view box");
+    let sizes = font_sizes(svg);
+    assert!(!sizes.is_empty(), "{id}: no text");
+    let at = |page: f64| {
+        let scale = shown.min(page) / view;
+        sizes
+            .iter()
+            .map(|s| s * scale)
+            .fold(f64::INFINITY, f64::min)
+    };
+    assert!(at(1180.0) >= 11.0, "{id}: text below 11 px at 1×");
+    assert!(at(phone) >= 10.0, "{id}: text {} px at 400 px", at(phone));
+}
+
 /// Every `font-size` in an SVG document, in px.
 fn font_sizes(html: &str) -> Vec<f64> {
     let mut out = Vec::new();
@@ -127,24 +145,7 @@ fn html_is_self_contained_readable_and_well_formed() {
         // half of it less the gap and borders.
         let phone = if f.group > 1 { 190.0 } else { 386.0 };
         for svg in &f.svgs {
-            let (shown, view) = widths(svg);
-            assert!(view > 0.0, "{}: a view box", f.id);
-            let sizes = font_sizes(svg);
-            assert!(!sizes.is_empty(), "{}: no text", f.id);
-            let at = |page: f64| {
-                let scale = shown.min(page) / view;
-                sizes
-                    .iter()
-                    .map(|s| s * scale)
-                    .fold(f64::INFINITY, f64::min)
-            };
-            assert!(at(1180.0) >= 11.0, "{}: text below 11 px at 1×", f.id);
-            assert!(
-                at(phone) >= 10.0,
-                "{}: text {} px at 400 px",
-                f.id,
-                at(phone)
-            );
+            check_text_sizes(&f.id, svg, phone);
         }
     }
     assert!(

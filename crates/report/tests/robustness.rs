@@ -105,6 +105,12 @@ fn the_section_has_its_table_plots_and_command() {
     );
     assert!(html.contains("--runs 400"), "the larger sweep's command");
     assert!(!html.contains("http"), "self-contained");
+    // The box plots' text is readable at 1× and on a phone, like every figure's.
+    let fig = &html[html.find("id=\"fig-robustness\"").unwrap()..];
+    let fig = &fig[..fig.find("</figure>").unwrap()];
+    for svg in fig.split("<svg").skip(1) {
+        crate::report::check_text_sizes("fig-robustness", &format!("<svg{svg}"), 386.0);
+    }
     let md = markdown_section(0.06);
     // PD's row: nominal 5.000 mm, worst 5.000 × (1 + 0.5 × 0.19) mm.
     let pd = md.lines().find(|l| l.starts_with("| PD |")).unwrap();
