@@ -8,4 +8,5 @@ mod issue_14_chain_schema;
 mod load;
 mod mapping_section;
 mod overrides;
+mod robustness;
 mod tables;

@@ -11,6 +11,7 @@ mod ideal;
 mod markdown;
 mod nd;
 mod plot;
+mod robustness;
 mod sweep;
 mod tables;
 mod text;
@@ -28,6 +29,7 @@ pub use error::{ReportError, Result};
 pub use figures::{figures, Figure};
 pub use html::escape;
 pub use nd::{render_nd, NdReport, NdReportData, NdRun};
+pub use robustness::RobustnessData;
 pub use sweep::{sweep_findings, sweep_html, SweepController, SweepData};
 pub use tables::Table;
 
@@ -92,6 +94,7 @@ pub fn render(data: &ReportData) -> Result<Report> {
         .map_or_else(Vec::new, embedded::EmbeddedLoad::verdict);
     let settings = tables::settings(data);
     let findings = findings::findings(data);
+    let robustness = robustness::section(data)?;
     let parts = html::Parts {
         data,
         figures: &figures,
@@ -103,6 +106,7 @@ pub fn render(data: &ReportData) -> Result<Report> {
         embedded_verdict: &embedded_verdict,
         settings: &settings,
         findings: &findings,
+        robustness: robustness.as_ref(),
     };
     let html = html::render(&parts);
     let markdown = markdown::render(&parts);

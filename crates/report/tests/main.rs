@@ -2,5 +2,6 @@
 
 mod nd_report;
 mod report;
+mod robustness;
 mod side_by_side;
 mod synthetic;

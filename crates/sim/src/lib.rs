@@ -10,6 +10,7 @@ mod plant;
 mod rng;
 mod sensor;
 mod sim;
+mod stage;
 mod task;
 mod trajectory;
 mod waypoints;

@@ -7,6 +7,7 @@ use fuzzymap_control::JointState;
 
 use crate::error::Result;
 use crate::friction::{ActuatorLag, CoulombModel, Friction};
+use crate::stage::{Pivot, StageInertia};
 
 /// Scale factors that make the plant differ from the model the controller uses.
 ///
@@ -151,23 +152,80 @@ impl Plant {
 
     /// One classic RK4 step of length `dt` (s) with the torque τ (N m) held constant.
     ///
+    /// The stages evaluate [`acceleration`](Self::acceleration)'s model with one `sin_cos` of
+    /// q2 per step and no division on the velocity chain (`crate::stage`, issue 12): the
+    /// same q̈ up to rounding (a few ulp), not bit for bit. Finiteness is checked once per step;
+    /// a non-finite stage gives the error that stage's `acceleration` gives.
+    ///
     /// # Errors
-    /// [`crate::SimError::Arm`] when a stage is not finite.
+    /// [`crate::SimError::Arm`] when the state, the torque or a stage is not finite.
     pub fn rk4_step(
         &self,
         s: &JointState<f64>,
         tau: Vec2<f64>,
         dt: f64,
     ) -> Result<JointState<f64>> {
+        self.rk4_step_from(s, tau, dt, Pivot::at(s.q[1]))
+    }
+
+    /// `steps` RK4 steps of length `dt` (s), step i under the torque `torque()` returns for it
+    /// (N m, e.g. [`ActuatorLag::advance`]): [`rk4_step`](Self::rk4_step) `steps` times, the
+    /// same arithmetic except that step i > 0 takes its stages' sines and cosines by angle
+    /// addition from `sin_cos` of step i − 1's start (|δ| ≤ 2 dt |q̇2|), so that `sin_cos`
+    /// runs alongside step i − 1 instead of ahead of step i's first stage.
+    ///
+    /// # Errors
+    /// As [`rk4_step`](Self::rk4_step), at the first failing step.
+    pub fn rk4_steps(
+        &self,
+        s: &JointState<f64>,
+        steps: usize,
+        dt: f64,
+        mut torque: impl FnMut() -> Vec2<f64>,
+    ) -> Result<JointState<f64>> {
+        let mut state = *s;
+        let mut pivot = Pivot::at(state.q[1]);
+        for i in 0..steps {
+            let here = if i == 0 { pivot } else { Pivot::at(state.q[1]) };
+            state = self.rk4_step_from(&state, torque(), dt, pivot)?;
+            pivot = here;
+        }
+        Ok(state)
+    }
+
+    /// One RK4 step whose stage angles q2 + δ take their sine and cosine from `pivot`.
+    #[inline(always)]
+    fn rk4_step_from(
+        &self,
+        s: &JointState<f64>,
+        tau: Vec2<f64>,
+        dt: f64,
+        pivot: Pivot,
+    ) -> Result<JointState<f64>> {
+        if !all_finite(&[s.q, s.qd, tau]) {
+            self.acceleration(s.q, s.qd, tau)?;
+        }
+        let frictionless = self.friction.is_zero();
         let add = |a: Vec2<f64>, b: Vec2<f64>, h: f64| [a[0] + h * b[0], a[1] + h * b[1]];
+        let half = 0.5 * dt;
+        // δ of the step's start from the pivot: exact (Fast2Sum), +0 for rk4_step.
+        let d0 = s.q[1] - pivot.q2();
+        let sc0 = pivot.sin_cos_at(d0);
+        // Stage i sits at q2 + δ_i, δ_i = h_i · q̇2 of the stage before.
+        let at = |h: f64, v: Vec2<f64>| pivot.sin_cos_at(d0 + h * v[1]);
         let k1v = s.qd;
-        let k1a = self.acceleration(s.q, s.qd, tau)?;
-        let (q2, v2) = (add(s.q, k1v, 0.5 * dt), add(s.qd, k1a, 0.5 * dt));
-        let k2a = self.acceleration(q2, v2, tau)?;
-        let (q3, v3) = (add(s.q, v2, 0.5 * dt), add(s.qd, k2a, 0.5 * dt));
-        let k3a = self.acceleration(q3, v3, tau)?;
+        let k1a = self.stage(sc0, s.qd, tau, frictionless);
+        let (q2, v2) = (add(s.q, k1v, half), add(s.qd, k1a, half));
+        let k2a = self.stage(at(half, k1v), v2, tau, frictionless);
+        let (q3, v3) = (add(s.q, v2, half), add(s.qd, k2a, half));
+        let k3a = self.stage(at(half, v2), v3, tau, frictionless);
         let (q4, v4) = (add(s.q, v3, dt), add(s.qd, k3a, dt));
-        let k4a = self.acceleration(q4, v4, tau)?;
+        let k4a = self.stage(at(dt, v3), v4, tau, frictionless);
+        if !all_finite(&[q2, v2, q3, v3, q4, v4]) {
+            for (q, v) in [(q2, v2), (q3, v3), (q4, v4)] {
+                self.acceleration(q, v, tau)?;
+            }
+        }
         let h6 = dt / 6.0;
         let comb = |x: Vec2<f64>, a: Vec2<f64>, b: Vec2<f64>, c: Vec2<f64>, d: Vec2<f64>| {
             [
@@ -180,4 +238,31 @@ impl Plant {
             qd: comb(s.qd, k1a, k2a, k3a, k4a),
         })
     }
+}
+
+impl Plant {
+    /// One RK4 stage: q̈ at the stage's (sin q2, cos q2) and q̇ under τ − τ_c(q̇) (with every
+    /// Coulomb level zero τ itself, τ − 0 = τ, so no tanh).
+    #[inline(always)]
+    fn stage(
+        &self,
+        sc: (f64, f64),
+        qd: Vec2<f64>,
+        tau: Vec2<f64>,
+        frictionless: bool,
+    ) -> Vec2<f64> {
+        let net = if frictionless {
+            tau
+        } else {
+            let tc = self.coulomb(qd);
+            [tau[0] - tc[0], tau[1] - tc[1]]
+        };
+        StageInertia::new(&self.arm, sc).acceleration(&self.arm, qd, net)
+    }
+}
+
+/// Every component finite (no short circuit: one branch for all).
+#[inline]
+fn all_finite(vs: &[Vec2<f64>]) -> bool {
+    vs.iter().flatten().fold(true, |ok, v| ok & v.is_finite())
 }
