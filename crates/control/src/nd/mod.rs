@@ -4,11 +4,13 @@
 //! of [`crate::Pd`], [`crate::PdMbt`] and [`crate::FullModel`] (which delegate to them).
 
 mod fmt;
+mod fmt_maps;
 mod full;
 mod mbt;
 mod pd;
 
-pub use fmt::{NdFmtMaps, NdGravityMap, NdInput, NdMappedTerms, NdRotation, NdSlot, PdFmt};
+pub use fmt::PdFmt;
+pub use fmt_maps::{NdFmtMaps, NdGravityMap, NdInput, NdMappedTerms, NdRotation, NdSlot};
 pub use full::FullModel;
 pub use mbt::PdMbt;
 pub use pd::Pd;

@@ -1,0 +1,316 @@
+//! The maps of the n-joint PD+FMT: their inputs ([`NdInput`]), the structured maps' exact
+//! rotation by q1 ([`NdRotation`]), the Jᵀ and B J⁻¹ element slots ([`NdFmtMaps`]) and the
+//! mapped g ([`NdGravityMap`], a `GravityMap` of every n-joint law); no_std and
+//! allocation-free. `fuzzymap-mapping` trains the maps with the same input and rotation types.
+
+use fuzzymap_fis::{NoFirePolicy, SugenoMap, MAX_GRID_INPUTS};
+use fuzzymap_real::Real;
+
+use super::GravityMap;
+
+use crate::error::{ControlError, Result};
+
+/// One input of an n-joint map, from the measured q and the task position p = k(q).
+///
+/// | Variant | Unit | Value |
+/// |---|---|---|
+/// | `Joint(k)` | rad | q_{k+1} |
+/// | `Task(k)` | m or rad | p_{k+1} |
+/// | `Radius` | m | √(x² + y²) of p |
+/// | `Angle` | rad | atan2(y, x) of p |
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum NdInput {
+    /// Joint angle q_{k+1}, k from 0.
+    Joint(usize),
+    /// Task coordinate p_{k+1}, k from 0.
+    Task(usize),
+    /// Cylindrical radius of the tool position, m.
+    Radius,
+    /// Cylindrical angle of the tool position, rad.
+    Angle,
+}
+
+impl NdInput {
+    /// The input's value at joint state `q` and task position `p` (`Radius`/`Angle` need
+    /// p to have x and y first).
+    #[inline]
+    pub fn value<R: Real>(self, q: &[R], p: &[R]) -> R {
+        match self {
+            NdInput::Joint(k) => q[k],
+            NdInput::Task(k) => p[k],
+            NdInput::Radius => (p[0] * p[0] + p[1] * p[1]).sqrt(),
+            NdInput::Angle => p[1].atan2(p[0]),
+        }
+    }
+}
+
+/// The rotation S(q1) of a 3-coordinate task by the first joint (structured maps:
+/// Jᵀ = Kᵀ S(q1)ᵀ, B J⁻¹ = B K⁻¹ S(q1)ᵀ; see `fuzzymap_mapping::nd`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum NdRotation {
+    /// About ±z: (x, y) turn by `sign` · q1, the third coordinate stays.
+    AboutZ {
+        /// +1 for +z, −1 for −z.
+        sign: f64,
+    },
+    /// About a unit axis (position task; Rodrigues).
+    Axis {
+        /// The unit axis, base coordinates.
+        axis: [f64; 3],
+    },
+}
+
+impl NdRotation {
+    /// (sin, cos) of the rotation angle for joint angle q1 (one `sin_cos` per step).
+    #[inline]
+    pub fn sin_cos<R: Real>(&self, q1: R) -> (R, R) {
+        let (s, c) = q1.sin_cos();
+        match *self {
+            NdRotation::AboutZ { sign } if sign < 0.0 => (-s, c),
+            _ => (s, c),
+        }
+    }
+
+    /// row ← (S row)ᵀ for one row of Kᵀ or B K⁻¹, every 3-block (x, y, z) of it (the pose's
+    /// linear and angular parts turn alike; the planar task's (x, y, φ) turns in x, y), given
+    /// (s, c) from [`NdRotation::sin_cos`]: 4 multiplications and 2 additions per block about ±z.
+    #[inline]
+    pub fn rotate_row<R: Real>(&self, sc: (R, R), row: &mut [R]) {
+        for block in row.chunks_exact_mut(3) {
+            self.rotate_block(sc, block);
+        }
+    }
+
+    #[inline]
+    fn rotate_block<R: Real>(&self, (s, c): (R, R), row: &mut [R]) {
+        match *self {
+            NdRotation::AboutZ { .. } => {
+                let (x, y) = (row[0], row[1]);
+                row[0] = c * x - s * y;
+                row[1] = s * x + c * y;
+            }
+            NdRotation::Axis { axis } => {
+                let k = axis.map(R::from_f64);
+                let v = [row[0], row[1], row[2]];
+                let kv = k[0] * v[0] + k[1] * v[1] + k[2] * v[2];
+                let cross = [
+                    k[1] * v[2] - k[2] * v[1],
+                    k[2] * v[0] - k[0] * v[2],
+                    k[0] * v[1] - k[1] * v[0],
+                ];
+                let one_c = R::ONE - c;
+                for i in 0..3 {
+                    row[i] = c * v[i] + s * cross[i] + one_c * kv * k[i];
+                }
+            }
+        }
+    }
+}
+
+/// What stands for one matrix element: a map of up to [`MAX_GRID_INPUTS`] inputs, or a
+/// constant (an element that does not vary over the domain).
+#[derive(Debug, Clone)]
+pub enum NdSlot<E> {
+    /// A one-output Sugeno map and its inputs (the first `count` of `inputs`).
+    Map {
+        /// The map.
+        map: E,
+        /// Its inputs, in the map's order.
+        inputs: [NdInput; MAX_GRID_INPUTS],
+        /// How many inputs.
+        count: usize,
+    },
+    /// A constant in the element's units.
+    Constant(f64),
+}
+
+/// The mapped terms at one state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NdMappedTerms<R, const N: usize, const M: usize> {
+    /// Mapped Jᵀ, N × M.
+    pub jt: [[R; M]; N],
+    /// Mapped B J⁻¹, N × M.
+    pub bjinv: [[R; M]; N],
+}
+
+/// The element maps of PD+FMT for N joints and M task coordinates (Jᵀ and B J⁻¹), plain or
+/// structured ([`NdRotation`]); g is mapped apart ([`NdGravityMap`]).
+#[derive(Debug, Clone)]
+pub struct NdFmtMaps<E, const N: usize, const M: usize> {
+    /// Jᵀ elements (structured: Kᵀ).
+    pub jt: [[NdSlot<E>; M]; N],
+    /// B J⁻¹ elements (structured: B K⁻¹).
+    pub bjinv: [[NdSlot<E>; M]; N],
+    /// The exact rotation by q1 of structured maps.
+    pub rotation: Option<NdRotation>,
+}
+
+#[inline]
+fn eval_slot<R: Real, E: SugenoMap<R>>(
+    slot: &NdSlot<E>,
+    q: &[R],
+    p: &[R],
+    policy: NoFirePolicy,
+    name: &'static str,
+) -> Result<R> {
+    match slot {
+        NdSlot::Constant(c) => Ok(R::from_f64(*c)),
+        NdSlot::Map { map, inputs, count } => {
+            let mut x = [R::ZERO; MAX_GRID_INPUTS];
+            let k = (*count).min(MAX_GRID_INPUTS);
+            for (slot, input) in x.iter_mut().zip(&inputs[..k]) {
+                *slot = input.value(q, p);
+            }
+            let mut y = [R::ZERO];
+            map.evaluate(&x[..k], &mut y, policy)
+                .map_err(|source| ControlError::Fis { map: name, source })?;
+            Ok(y[0])
+        }
+    }
+}
+
+/// Checks one slot's map: one output, `count` inputs (≤ 8) within q (N) and p (M).
+fn check_slot<R: Real, E: SugenoMap<R>, const N: usize, const M: usize>(
+    name: &'static str,
+    slot: &NdSlot<E>,
+) -> Result<()> {
+    let NdSlot::Map { map, inputs, count } = slot else {
+        return Ok(());
+    };
+    let bad = |what, found, expected| ControlError::MapShape {
+        map: name,
+        what,
+        found,
+        expected,
+    };
+    if *count > MAX_GRID_INPUTS || map.num_inputs() != *count {
+        return Err(bad(
+            "inputs",
+            map.num_inputs(),
+            "as many as the slot lists (at most 8)",
+        ));
+    }
+    if map.num_outputs() != 1 {
+        return Err(bad("outputs", map.num_outputs(), "1"));
+    }
+    for i in &inputs[..*count] {
+        match *i {
+            NdInput::Joint(k) if k >= N => {
+                return Err(bad("joint input", k + 1, "a joint of the arm"))
+            }
+            NdInput::Task(k) if k >= M => {
+                return Err(bad("task input", k + 1, "a task coordinate"))
+            }
+            NdInput::Radius | NdInput::Angle if M < 2 => {
+                return Err(bad("task coordinates", M, "x and y for rho, theta"))
+            }
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
+impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
+    /// Checks every map's shape: one output, `count` inputs (≤ 8), inputs within q and p;
+    /// a rotation needs M = 3 or 6.
+    ///
+    /// # Errors
+    /// [`ControlError::MapShape`] naming the matrix (`nd jt`, `nd bjinv`).
+    pub fn check<R: Real>(&self) -> Result<()>
+    where
+        E: SugenoMap<R>,
+    {
+        if self.rotation.is_some() && M % 3 != 0 {
+            return Err(ControlError::MapShape {
+                map: "nd rotation",
+                what: "task coordinates",
+                found: M,
+                expected: "3 or 6",
+            });
+        }
+        let jt = self.jt.iter().flatten().map(|s| ("nd jt", s));
+        let bj = self.bjinv.iter().flatten().map(|s| ("nd bjinv", s));
+        for (name, slot) in jt.chain(bj) {
+            check_slot::<R, E, N, M>(name, slot)?;
+        }
+        Ok(())
+    }
+
+    /// The mapped Jᵀ and B J⁻¹ at joint state q (rad) and task position p; structured maps are
+    /// rotated by q1 exactly (one `sin_cos`). Allocates nothing.
+    ///
+    /// # Errors
+    /// [`ControlError::Fis`] naming the matrix when a map fails (no rule fired under
+    /// [`NoFirePolicy::Error`]).
+    pub fn mapped<R: Real>(
+        &self,
+        q: &[R; N],
+        p: &[R; M],
+        policy: NoFirePolicy,
+    ) -> Result<NdMappedTerms<R, N, M>>
+    where
+        E: SugenoMap<R>,
+    {
+        let mut out = NdMappedTerms {
+            jt: [[R::ZERO; M]; N],
+            bjinv: [[R::ZERO; M]; N],
+        };
+        for (name, slots, dst) in [
+            ("nd jt", &self.jt, &mut out.jt),
+            ("nd bjinv", &self.bjinv, &mut out.bjinv),
+        ] {
+            for (row, slot_row) in dst.iter_mut().zip(slots) {
+                for (v, slot) in row.iter_mut().zip(slot_row) {
+                    *v = eval_slot(slot, q, p, policy, name)?;
+                }
+            }
+        }
+        if let (Some(rot), Some(&q1)) = (&self.rotation, q.first()) {
+            let sc = rot.sin_cos(q1);
+            for row in out.jt.iter_mut().chain(out.bjinv.iter_mut()) {
+                rot.rotate_row(sc, row);
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// The mapped gravity torques ĝ(q): one slot per joint, a [`GravityMap`] for every n-joint law
+/// (`nd::PdMbt`, `nd::FullModel`, [`super::PdFmt`] with `MappedGravity(map)` or
+/// `GravityCompensation::Mapped(map)`).
+#[derive(Debug, Clone)]
+pub struct NdGravityMap<E, const N: usize> {
+    /// The slot of each g_i, N·m.
+    pub slots: [NdSlot<E>; N],
+    /// The no-fire policy (default in [`NdGravityMap::new`]: [`NoFirePolicy::Error`]).
+    pub policy: NoFirePolicy,
+}
+
+impl<E, const N: usize> NdGravityMap<E, N> {
+    /// The map of g from its N slots, no-fire policy [`NoFirePolicy::Error`].
+    ///
+    /// # Errors
+    /// [`ControlError::MapShape`] (`nd g`) for a map of the wrong shape.
+    pub fn new<R: Real>(slots: [NdSlot<E>; N]) -> Result<Self>
+    where
+        E: SugenoMap<R>,
+    {
+        for slot in &slots {
+            check_slot::<R, E, N, N>("nd g", slot)?;
+        }
+        Ok(Self {
+            slots,
+            policy: NoFirePolicy::Error,
+        })
+    }
+}
+
+impl<R: Real, E: SugenoMap<R>, const N: usize> GravityMap<R, N> for NdGravityMap<E, N> {
+    fn gravity_torque(&mut self, q: &[R; N], p_task: &[R; N]) -> Result<[R; N]> {
+        let mut g = [R::ZERO; N];
+        for (v, slot) in g.iter_mut().zip(&self.slots) {
+            *v = eval_slot(slot, q, p_task, self.policy, "nd g")?;
+        }
+        Ok(g)
+    }
+}
