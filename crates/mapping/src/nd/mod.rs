@@ -4,9 +4,20 @@
 //! structured maps that factor out the first joint's rotation; §4's margins over the n-joint
 //! domain and along a trajectory.
 //!
-//! The entry point is [`train_nd_maps`]`(model, config, trajectory, progress) ->
-//! Result<NdTrainedMaps>`: `model` is a [`ChainModel`] (a `fuzzymap_chain::Chain<f64, N>` with
-//! its [`NdTask`]), `config` an [`NdMapConfig`] (inputs, MF counts, domain, budget).
+//! The entry point:
+//!
+//! ```text
+//! train_nd_maps(model: &dyn NdModel, config: &NdMapConfig, trajectory: &[Vec<f64>],
+//!               progress: &dyn NdProgress) -> Result<NdTrainedMaps>
+//! ```
+//!
+//! `model` is a `fuzzymap_manipulator::TaskChain<f64, N, M>` with a square task (position or
+//! planar, N = M = 3; pose, N = M = 6) or a [`ChainModel`]; `config` an [`NdMapConfig`]
+//! (inputs from [`parse_input`], MF counts, domain [`JointBox`] — e.g. [`JointBox::covering`]
+//! the trajectory — and [`NdBudget`]); `trajectory` the joint states (rad) for the margins.
+//! The result's `maps.to_fmt_maps::<R, N>()` and `maps.to_gravity_map::<R, N>()` feed
+//! `fuzzymap_control::nd::PdFmt` and any n-joint law's `MappedGravity`; `table()` and
+//! `to_json()` give the error, cost and margin tables.
 
 mod config;
 mod domain;
