@@ -8,4 +8,5 @@ mod fmt_maps;
 mod laws;
 mod nd_bits;
 mod nd_chain;
+mod nd_fmt;
 mod tracking;

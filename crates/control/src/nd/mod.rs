@@ -3,10 +3,14 @@
 //! model's exact g, or a map). For the SCARA (`fuzzymap_arm::Arm`, N = 2) they give the bits
 //! of [`crate::Pd`], [`crate::PdMbt`] and [`crate::FullModel`] (which delegate to them).
 
+mod fmt;
+mod fmt_maps;
 mod full;
 mod mbt;
 mod pd;
 
+pub use fmt::PdFmt;
+pub use fmt_maps::{NdFmtMaps, NdGravityMap, NdInput, NdMappedTerms, NdRotation, NdSlot};
 pub use full::FullModel;
 pub use mbt::PdMbt;
 pub use pd::Pd;
