@@ -52,8 +52,10 @@ proptest! {
         assert_derivatives(&l, t);
     }
 
+    // Within the difference step h = 1e-5 s of the ends the reference rests (p̈ jumps to 0
+    // there), so the central difference is one-sided: stay 1e-4 s inside [t_0, t_n].
     #[test]
-    fn waypoint_derivatives(t in 0.0f64..4.0) {
+    fn waypoint_derivatives(t in 1e-4f64..3.9999) {
         assert_derivatives(&waypoints(), t);
     }
 }
