@@ -95,6 +95,12 @@ fn a_new_arm_needs_only_a_urdf_and_an_experiment_file() {
     assert!(summary["conditioning"]["max_condition"].as_f64().unwrap() < 100.0);
     let html = std::fs::read_to_string(dir.join("out/report.html")).unwrap();
     assert!(html.contains("Torque of elbow") && html.contains("z error"));
+    // PD+FMT ran, so its mapping errors along the path are drawn (Jᵀ, B J⁻¹ and the mapped g).
+    assert!(
+        html.contains("Mapping errors along the path"),
+        "map-error figure"
+    );
+    assert!(html.contains("Largest: Jᵀ ") && html.contains("; g "));
 }
 
 #[test]

@@ -34,6 +34,7 @@ fn data() -> NdReportData {
         facts: vec!["min |det J| along the path: 0.05".into()],
         runs: vec![run("pd", 3.0), run("mbt", 1.0)],
         notes: vec![],
+        map_errors: fuzzymap_report::NdMapErrors::default(),
     }
 }
 
@@ -67,4 +68,30 @@ fn series_that_do_not_match_the_joints_are_refused() {
     let e = render_nd(&d).unwrap_err();
     assert!(matches!(e, ReportError::BadData { .. }), "{e}");
     assert!(e.to_string().contains("mbt"), "{e}");
+}
+
+#[test]
+fn mapping_errors_along_the_path_are_drawn_and_their_caption_follows_the_data() {
+    let mut d = data();
+    let none = render_nd(&d).unwrap();
+    assert!(!none.html.contains("Mapping errors along the path"));
+    d.map_errors = fuzzymap_report::NdMapErrors {
+        t: vec![0.0, 0.05, 0.1],
+        series: vec![
+            ("Jᵀ".into(), vec![0.001, 0.004, 0.002]),
+            ("B J⁻¹".into(), vec![0.02, 0.01, 0.03]),
+        ],
+    };
+    let r = render_nd(&d).unwrap();
+    assert!(r.html.contains("Mapping errors along the path"));
+    assert!(
+        r.html.contains("Jᵀ 0.400 % at t = 0.05 s"),
+        "caption from the data"
+    );
+    assert!(r.html.contains("B J⁻¹ 3.000 % at t = 0.10 s"));
+    d.map_errors.series[0].1.pop();
+    assert!(
+        render_nd(&d).is_err(),
+        "a series shorter than the times is refused"
+    );
 }

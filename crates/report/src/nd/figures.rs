@@ -142,5 +142,68 @@ pub(super) fn figures(data: &NdReportData) -> Result<Vec<Figure>> {
         group: 1,
         block: 0,
     };
-    Ok(vec![error, coordinates, torques])
+    let mut out = vec![error, coordinates, torques];
+    out.extend(map_error_figure(data)?);
+    Ok(out)
+}
+
+/// PD+FMT's mapping errors along the path, one line per mapped matrix, in % of the matrix's
+/// scale at each point (none without PD+FMT).
+fn map_error_figure(data: &NdReportData) -> Result<Option<Figure>> {
+    let m = &data.map_errors;
+    if m.series.is_empty() || m.t.is_empty() {
+        return Ok(None);
+    }
+    if let Some((label, _)) = m.series.iter().find(|(_, v)| v.len() != m.t.len()) {
+        return Err(ReportError::BadData {
+            what: "the mapping errors along the path".into(),
+            message: format!("series `{label}` does not have {} points", m.t.len()),
+        });
+    }
+    let lines: Vec<Line<'_>> = m
+        .series
+        .iter()
+        .enumerate()
+        .map(|(k, (label, y))| Line {
+            label,
+            x: &m.t,
+            y,
+            color: palette(k),
+            width: 1.4,
+            dash: DASHES[k % DASHES.len()],
+        })
+        .collect();
+    let chart = Chart {
+        y: YAxis::linear(100.0),
+        ..Chart::new(
+            "PD+FMT: mapping error along the path",
+            ("t (s)", "error (% of scale)"),
+            HALF,
+        )
+    };
+    let worst: Vec<String> = m
+        .series
+        .iter()
+        .map(|(label, y)| {
+            let (k, v) = y
+                .iter()
+                .enumerate()
+                .fold((0, 0.0_f64), |b, (k, &v)| if v > b.1 { (k, v) } else { b });
+            format!("{label} {:.3} % at t = {:.2} s", 100.0 * v, m.t[k])
+        })
+        .collect();
+    Ok(Some(Figure {
+        id: "fig-map-errors".into(),
+        title: "Mapping errors along the path".into(),
+        caption: format!(
+            "For each matrix PD+FMT maps: max |mapped − exact| over its elements divided by max \
+             |exact| at the same point, at the path's joint states (inverse kinematics of the \
+             reference every {:.2} s). Largest: {}.",
+            if m.t.len() > 1 { m.t[1] - m.t[0] } else { 0.0 },
+            worst.join("; ")
+        ),
+        svgs: vec![line_chart(&chart, &lines)],
+        group: 1,
+        block: 0,
+    }))
 }

@@ -65,6 +65,19 @@ pub struct NdReportData {
     pub runs: Vec<NdRun>,
     /// Remarks (controllers not simulated and why, …).
     pub notes: Vec<String>,
+    /// PD+FMT's mapping errors along the path (empty without PD+FMT).
+    pub map_errors: NdMapErrors,
+}
+
+/// The mapping errors of PD+FMT's maps along the path: at each time, for each mapped matrix
+/// (Jᵀ, B J⁻¹, g), max |mapped − exact| over its elements divided by max |exact| (the
+/// matrix's scale at that point), from the maps and the model at the path's joint states.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct NdMapErrors {
+    /// Times of the path points, s.
+    pub t: Vec<f64>,
+    /// (matrix label, relative error at each time).
+    pub series: Vec<(String, Vec<f64>)>,
 }
 
 /// The rendered n-joint report.

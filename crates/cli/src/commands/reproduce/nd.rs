@@ -85,10 +85,12 @@ fn run_n<const N: usize>(exp: &ChainExperiment, out: &Path, print: bool) -> Resu
     let gravity = exp.gravity_acts::<N>()?;
     let states = path_states(&model, &*trajectory, &start.q, exp.sim.duration_s)?;
     let mut facts_fmt = Vec::new();
-    match super::nd_fmt::pd_fmt(exp, &model, &states, gravity) {
-        Ok((law, facts)) => {
+    let mut map_errors = fuzzymap_report::NdMapErrors::default();
+    match super::nd_fmt::pd_fmt(exp, &model, &states, FMT_PATH_STEP_S, gravity) {
+        Ok((law, facts, along)) => {
             controllers.push((NdControllerId::Fmt, law));
             facts_fmt = facts;
+            map_errors = along;
         }
         Err(e) => facts_fmt.push(format!("PD+FMT not simulated: its maps failed: {e}.")),
     }
@@ -124,6 +126,7 @@ fn run_n<const N: usize>(exp: &ChainExperiment, out: &Path, print: bool) -> Resu
     })?;
     let mut data = report_data(exp, &conditioning, &start.q, &done);
     data.notes = facts_fmt;
+    data.map_errors = map_errors;
     let report = render_nd(&data)?;
     let summary = summary(exp, &conditioning, &start, &done);
     write(out_dir, &summary, &done, &report)?;
@@ -133,7 +136,10 @@ fn run_n<const N: usize>(exp: &ChainExperiment, out: &Path, print: bool) -> Resu
     Ok(summary)
 }
 
-/// The joint states along the path every 50 ms, by inverse kinematics from `q0` (the training
+/// The spacing of the path's joint states (PD+FMT's training box, its errors along the path), s.
+const FMT_PATH_STEP_S: f64 = 0.05;
+
+/// The joint states along the path every [`FMT_PATH_STEP_S`], by inverse kinematics from `q0` (the training
 /// box of PD+FMT's maps covers them).
 fn path_states<const N: usize>(
     model: &fuzzymap_manipulator::TaskChain<f64, N, N>,
@@ -141,11 +147,11 @@ fn path_states<const N: usize>(
     q0: &[f64; N],
     duration: f64,
 ) -> Result<Vec<Vec<f64>>> {
-    let steps = (duration / 0.05).round() as usize;
+    let steps = (duration / FMT_PATH_STEP_S).round() as usize;
     let mut q = *q0;
     let mut out = Vec::with_capacity(steps + 1);
     for k in 0..=steps {
-        let t = (k as f64 * 0.05).min(duration);
+        let t = (k as f64 * FMT_PATH_STEP_S).min(duration);
         q = fuzzymap_sim::inverse_kinematics(model, &trajectory.point(t).p, &q, t)?;
         out.push(q.to_vec());
     }
@@ -242,6 +248,7 @@ fn report_data<const N: usize>(
         facts: conditioning_facts(exp, c, q0),
         runs,
         notes: Vec::new(),
+        map_errors: fuzzymap_report::NdMapErrors::default(),
     }
 }
 

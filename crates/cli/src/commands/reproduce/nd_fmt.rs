@@ -10,8 +10,11 @@
 use fuzzymap_control::nd::{MappedGravity, PdFmt};
 use fuzzymap_experiment::chain::{BoxedController, ChainExperiment};
 use fuzzymap_manipulator::TaskChain;
-use fuzzymap_mapping::nd::{train_nd_maps, JointBox, MapInput, NdBudget, NdMapConfig, NdMatrix};
+use fuzzymap_mapping::nd::{
+    train_nd_maps, JointBox, MapInput, NdBudget, NdMapConfig, NdMapSet, NdMatrix, NdModel,
+};
 use fuzzymap_mapping::{MfType, OutputType};
+use fuzzymap_report::NdMapErrors;
 
 /// Margin of the training box around the path's joint states, rad.
 const BOX_MARGIN_RAD: f64 = 0.1;
@@ -35,14 +38,19 @@ fn config(n: usize, structured: bool, gravity: bool, domain: JointBox) -> NdMapC
     }
 }
 
-/// The trained PD+FMT and sentences for the report (what was trained, its errors and §4's
-/// margins over the box), or why it could not be built.
+/// The trained PD+FMT, sentences for the report (what was trained, its errors and §4's
+/// margins over the box) and its mapping errors along the path (`path_states` every
+/// `path_step_s`), or why it could not be built.
 pub(super) fn pd_fmt<const N: usize>(
     exp: &ChainExperiment,
     model: &TaskChain<f64, N, N>,
     path_states: &[Vec<f64>],
+    path_step_s: f64,
     gravity: bool,
-) -> Result<(BoxedController<N>, Vec<String>), String> {
+) -> Result<(BoxedController<N>, Vec<String>, NdMapErrors), String>
+where
+    TaskChain<f64, N, N>: NdModel,
+{
     if N > 3 {
         return Err(format!(
             "the fixed map settings of this path (3 MFs per input, {POINTS_PER_JOINT} points per \
@@ -115,5 +123,53 @@ pub(super) fn pd_fmt<const N: usize>(
         ),
         format!("§4 margins (min eigenvalue of sym(I + Ψ), > 0 required): {}.", margins.join(", ")),
     ];
-    Ok((law, facts))
+    let along = errors_along(model, &trained.maps, path_states, path_step_s)?;
+    Ok((law, facts, along))
+}
+
+/// max |mapped − exact| / max |exact| of Jᵀ, B J⁻¹ (and g when mapped) at each path state.
+fn errors_along<const N: usize>(
+    model: &TaskChain<f64, N, N>,
+    maps: &NdMapSet,
+    path_states: &[Vec<f64>],
+    path_step_s: f64,
+) -> Result<NdMapErrors, String>
+where
+    TaskChain<f64, N, N>: NdModel,
+{
+    let rel = |mapped: &[f64], exact: &mut dyn Iterator<Item = f64>| {
+        let (mut err, mut scale) = (0.0_f64, 0.0_f64);
+        for (m, e) in mapped.iter().zip(exact) {
+            err = err.max((m - e).abs());
+            scale = scale.max(e.abs());
+        }
+        if scale > 0.0 {
+            err / scale
+        } else {
+            err
+        }
+    };
+    let mut series = vec![
+        ("Jᵀ".to_owned(), Vec::new()),
+        ("B J⁻¹".to_owned(), Vec::new()),
+    ];
+    if maps.maps_gravity() {
+        series.push(("g".to_owned(), Vec::new()));
+    }
+    for q in path_states {
+        let exact = model.exact(q).map_err(|e| e.to_string())?;
+        let mapped = maps.mapped(q, &exact.p).map_err(|e| e.to_string())?;
+        // Row-major N × N, as the mapped terms are.
+        let jt: Vec<f64> = (0..N * N).map(|k| exact.jt[(k / N, k % N)]).collect();
+        let bjinv: Vec<f64> = (0..N * N).map(|k| exact.bjinv[(k / N, k % N)]).collect();
+        series[0].1.push(rel(&mapped.jt, &mut jt.into_iter()));
+        series[1].1.push(rel(&mapped.bjinv, &mut bjinv.into_iter()));
+        if let Some(g) = series.get_mut(2) {
+            g.1.push(rel(&mapped.g, &mut exact.g.iter().copied()));
+        }
+    }
+    let t = (0..path_states.len())
+        .map(|k| k as f64 * path_step_s)
+        .collect();
+    Ok(NdMapErrors { t, series })
 }
