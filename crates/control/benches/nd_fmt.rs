@@ -11,34 +11,16 @@
 #[path = "../examples/support/nd_arms.rs"]
 #[allow(dead_code)] // `cast` is the example's (Counted states), not the bench's.
 mod nd_arms;
+#[path = "support/step.rs"]
+mod step;
 
-use criterion::{black_box, criterion_main, Criterion};
+use criterion::{criterion_main, Criterion};
 use fuzzymap_control::nd::{self, MappedGravity};
-use fuzzymap_control::{Controller, Gains, JointState, TaskReference};
+use fuzzymap_control::Gains;
 use fuzzymap_manipulator::{Manipulator, TaskChain};
 use fuzzymap_mapping::nd::{train_nd_maps, JointBox, MapInput, NdBudget, NdMapConfig, NdModel};
 use fuzzymap_mapping::{MfType, OutputType};
-
-type Sample<const N: usize> = (JointState<f64, N>, TaskReference<f64, N>);
-
-fn bench_law<C: Controller<f64, N, N>, const N: usize>(
-    c: &mut Criterion,
-    group: &str,
-    name: &str,
-    mut law: C,
-    samples: &[Sample<N>],
-) {
-    let mut g = c.benchmark_group(group);
-    let mut k = 0;
-    g.bench_function(name, |b| {
-        b.iter(|| {
-            let (x, r) = &samples[k % samples.len()];
-            k += 1;
-            black_box(law.torque(0.0, black_box(x), black_box(r)))
-        })
-    });
-    g.finish();
-}
+use step::{bench_law, Sample};
 
 fn bench_arm<const N: usize>(
     c: &mut Criterion,

@@ -119,20 +119,7 @@ pub fn parse(text: &str, source: &str, base: Option<&Path>) -> Result<Experiment
         file: source.to_string(),
         cause: Box::new(cause),
     };
-    let raw: RawExperiment = toml::from_str(text).map_err(|e| {
-        let (key, line, column) = match tomlerr::locate(&e, text) {
-            Some((key, line, column)) => {
-                ((!key.is_empty()).then_some(key), Some(line), Some(column))
-            }
-            None => (None, None, None),
-        };
-        in_file(ExperimentError::Toml {
-            message: tomlerr::describe(&e, text),
-            key,
-            line,
-            column,
-        })
-    })?;
+    let raw: RawExperiment = tomlerr::from_toml(text, source)?;
     validate(raw, source, text, base).map_err(in_file)
 }
 

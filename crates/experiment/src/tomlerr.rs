@@ -64,3 +64,29 @@ pub(crate) fn describe(e: &toml::de::Error, text: &str) -> String {
         None => msg,
     }
 }
+
+/// Deserialises an experiment text; a TOML or type error becomes [`ExperimentError::Toml`]
+/// with the key, line and column, inside [`ExperimentError::InFile`] naming `source`.
+pub(crate) fn from_toml<T: serde::de::DeserializeOwned>(
+    text: &str,
+    source: &str,
+) -> crate::error::Result<T> {
+    use crate::error::ExperimentError;
+    toml::from_str(text).map_err(|e| {
+        let (key, line, column) = match locate(&e, text) {
+            Some((key, line, column)) => {
+                ((!key.is_empty()).then_some(key), Some(line), Some(column))
+            }
+            None => (None, None, None),
+        };
+        ExperimentError::InFile {
+            file: source.to_string(),
+            cause: Box::new(ExperimentError::Toml {
+                message: describe(&e, text),
+                key,
+                line,
+                column,
+            }),
+        }
+    })
+}

@@ -54,20 +54,7 @@ pub fn parse_chain(text: &str, source: &str, base: Option<&Path>) -> Result<Chai
         file: source.to_string(),
         cause: Box::new(cause),
     };
-    let raw: RawChainExperiment = toml::from_str(text).map_err(|e| {
-        let (key, line, column) = match tomlerr::locate(&e, text) {
-            Some((key, line, column)) => {
-                ((!key.is_empty()).then_some(key), Some(line), Some(column))
-            }
-            None => (None, None, None),
-        };
-        in_file(ExperimentError::Toml {
-            message: tomlerr::describe(&e, text),
-            key,
-            line,
-            column,
-        })
-    })?;
+    let raw: RawChainExperiment = tomlerr::from_toml(text, source)?;
     validate(raw, source, base).map_err(in_file)
 }
 
