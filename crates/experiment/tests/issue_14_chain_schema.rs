@@ -3,7 +3,9 @@
 
 use std::path::{Path, PathBuf};
 
-use fuzzymap_experiment::chain::{is_chain_experiment, load_chain, parse_chain, TaskKind};
+use fuzzymap_experiment::chain::{
+    is_chain_experiment, load_chain, parse_chain, ChainMapSettings, TaskKind,
+};
 
 fn repo(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -179,6 +181,54 @@ fn schema_errors_name_the_key_and_what_was_expected() {
     ];
     for (text, parts) in cases {
         let e = err(&text, &d);
+        for p in parts {
+            assert!(e.contains(p), "{p}: {e}");
+        }
+    }
+}
+
+#[test]
+fn mapping_settings_default_are_read_and_checked() {
+    let d = fixture("mapping", "revolute");
+    let arm = "[arm]\nurdf = \"arm.urdf\"\ntool = \"tip\"\ntask = \"position\"\n";
+    let plain = parse_chain(&format!("{arm}{GAINS}{LINE3}"), "t.toml", Some(&d)).unwrap();
+    assert_eq!(plain.mapping, ChainMapSettings::default());
+    let text = format!(
+        "{arm}{GAINS}{LINE3}[mapping]\nmfs_per_input = 2\noutput = \"constant\"\nepochs = 5\n\
+         box_margin_rad = 0.2\npoints_per_joint = 4\n"
+    );
+    let set = parse_chain(&text, "t.toml", Some(&d)).unwrap().mapping;
+    assert_eq!(
+        (
+            set.mfs_per_input,
+            set.linear_outputs,
+            set.epochs,
+            set.points_per_joint
+        ),
+        (2, false, 5, 4)
+    );
+    assert!((set.box_margin_rad - 0.2).abs() < 1e-15);
+    let cases = [
+        (
+            "mfs_per_input = 9",
+            vec!["mapping.mfs_per_input", "9", "from 2 to 7"],
+        ),
+        (
+            "output = \"cubic\"",
+            vec!["mapping.output", "cubic", "\"linear\" or \"constant\""],
+        ),
+        (
+            "box_margin_rad = 0.0",
+            vec!["mapping.box_margin_rad", "(0, 1]"],
+        ),
+        (
+            "points_per_joint = 1",
+            vec!["mapping.points_per_joint", "from 2 to 50"],
+        ),
+        ("mfs = 3", vec!["mfs"]),
+    ];
+    for (line, parts) in cases {
+        let e = err(&format!("{arm}{GAINS}{LINE3}[mapping]\n{line}\n"), &d);
         for p in parts {
             assert!(e.contains(p), "{p}: {e}");
         }

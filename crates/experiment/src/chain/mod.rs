@@ -17,11 +17,13 @@
 
 mod controllers;
 mod load;
+mod mapping;
 mod path;
 mod raw;
 
 pub use controllers::{BoxedController, NdControllerId, NdControllerInfo, ND_CONTROLLERS};
 pub use load::{is_chain_experiment, load_chain, parse_chain, SUPPORTED_JOINTS};
+pub use mapping::ChainMapSettings;
 pub use path::TaskPath;
 
 use std::path::PathBuf;
@@ -107,8 +109,8 @@ pub struct ChainExperiment {
     pub trajectory: TaskPath,
     /// Loop settings.
     pub sim: ChainSimSettings,
-    /// The `[mapping]` table, as TOML (for the n-input maps).
-    pub mapping: Option<toml::Table>,
+    /// PD+FMT's map settings (`[mapping]`).
+    pub mapping: ChainMapSettings,
     /// Human-readable settings, for summaries and reports.
     pub settings: Vec<(String, String)>,
 }

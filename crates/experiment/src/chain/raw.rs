@@ -15,8 +15,8 @@ pub(crate) struct RawChainExperiment {
     pub(crate) controllers: Option<RawChainControllers>,
     pub(crate) trajectory: RawTaskTrajectory,
     pub(crate) simulation: Option<RawChainSimulation>,
-    /// The n-input fuzzy maps (issue 14 item 4): kept as TOML for the mapping code.
-    pub(crate) mapping: Option<toml::Table>,
+    /// The n-input fuzzy maps of PD+FMT (issue 14 item 4).
+    pub(crate) mapping: Option<super::mapping::RawChainMapping>,
 }
 
 /// `[arm]`: a URDF and what it lacks.

@@ -2,13 +2,13 @@
 //! B J⁻¹ (and of g where gravity does work) trained over the joint box that covers the path,
 //! structured by the rotation about the base's vertical axis when the arm has one.
 //!
-//! Fixed settings (not yet read from the experiment's `[mapping]` table): inputs q2 … qN
-//! (structured) or q1 … qN (plain, when the first axis is not vertical), 3 triangular MFs per
-//! input, linear consequents, 20 epochs, step 0.01, the box around the path's joint states
-//! ± 0.1 rad with 7 points per joint.
+//! Inputs q2 … qN (structured) or q1 … qN (plain, when the first axis is not vertical),
+//! triangular MFs, step size 0.01; the MF count, consequents, epochs, the box margin around the
+//! path's joint states and the grid points per joint from the experiment's `[mapping]`
+//! ([`ChainMapSettings`]; defaults 3, linear, 20, 0.1 rad, 7).
 
 use fuzzymap_control::nd::{MappedGravity, PdFmt};
-use fuzzymap_experiment::chain::{BoxedController, ChainExperiment};
+use fuzzymap_experiment::chain::{BoxedController, ChainExperiment, ChainMapSettings};
 use fuzzymap_manipulator::TaskChain;
 use fuzzymap_mapping::nd::{
     train_nd_maps, JointBox, MapInput, NdBudget, NdMapConfig, NdMapSet, NdMatrix, NdModel,
@@ -16,19 +16,24 @@ use fuzzymap_mapping::nd::{
 use fuzzymap_mapping::{MfType, OutputType};
 use fuzzymap_report::NdMapErrors;
 
-/// Margin of the training box around the path's joint states, rad.
-const BOX_MARGIN_RAD: f64 = 0.1;
-/// Training points per joint.
-const POINTS_PER_JOINT: usize = 7;
-
-fn config(n: usize, structured: bool, gravity: bool, domain: JointBox) -> NdMapConfig {
+fn config(
+    n: usize,
+    set: &ChainMapSettings,
+    structured: bool,
+    gravity: bool,
+    domain: JointBox,
+) -> NdMapConfig {
     let first = usize::from(structured);
     NdMapConfig {
         inputs: (first..n).map(MapInput::Joint).collect(),
-        mfs: vec![3; n - first],
+        mfs: vec![set.mfs_per_input; n - first],
         mf_type: MfType::Trimf,
-        output_type: OutputType::Linear,
-        epochs: 20,
+        output_type: if set.linear_outputs {
+            OutputType::Linear
+        } else {
+            OutputType::Constant
+        },
+        epochs: set.epochs,
         step_size: 0.01,
         structured,
         gravity,
@@ -51,27 +56,37 @@ pub(super) fn pd_fmt<const N: usize>(
 where
     TaskChain<f64, N, N>: NdModel,
 {
+    let set = &exp.mapping;
     if N > 3 {
         return Err(format!(
-            "the fixed map settings of this path (3 MFs per input, {POINTS_PER_JOINT} points per \
-             joint) give 3^{} rules per element and {POINTS_PER_JOINT}^{N} training points for \
-             {N} joints; `cargo run --release -p fuzzymap-mapping --example nd_ur5_pose` trains \
-             and costs the 6-joint maps instead",
-            N - 1
+            "this path trains PD+FMT for up to 3 joints ({} MFs per input and {} points per \
+             joint give {}^{} rules per element and {}^{N} training points for {N} joints); \
+             `cargo run --release -p fuzzymap-mapping --example nd_ur5_pose` trains and costs \
+             the 6-joint maps instead",
+            set.mfs_per_input,
+            set.points_per_joint,
+            set.mfs_per_input,
+            N - 1,
+            set.points_per_joint,
         ));
     }
-    let domain = JointBox::covering(path_states, BOX_MARGIN_RAD, &[POINTS_PER_JOINT; N])
+    let domain = JointBox::covering(path_states, set.box_margin_rad, &[set.points_per_joint; N])
         .map_err(|e| e.to_string())?;
     let (trained, structured) = match train_nd_maps(
         model,
-        &config(N, true, gravity, domain.clone()),
+        &config(N, set, true, gravity, domain.clone()),
         path_states,
         &(),
     ) {
         Ok(t) => (t, true),
         Err(_) => (
-            train_nd_maps(model, &config(N, false, gravity, domain), path_states, &())
-                .map_err(|e| e.to_string())?,
+            train_nd_maps(
+                model,
+                &config(N, set, false, gravity, domain),
+                path_states,
+                &(),
+            )
+            .map_err(|e| e.to_string())?,
             false,
         ),
     };
@@ -108,20 +123,40 @@ where
         .collect();
     let facts = vec![
         format!(
-            "PD+FMT: {} maps ({}; 3 trimf per input, linear consequents, 20 epochs) over the \
-             joint box around the path ± {BOX_MARGIN_RAD} rad, {POINTS_PER_JOINT} points per joint; \
+            "PD+FMT: {} maps ({}; {} trimf per input, {} consequents, {} epochs) over the \
+             joint box around the path ± {} rad, {} points per joint; \
              one step costs {} rules, {} parameters, {} flops; worst max error / range of the \
              mapped matrices: Jᵀ {:.2e}, B J⁻¹ {:.2e}{}.",
             if structured { "structured" } else { "plain" },
-            if structured { "inputs q2 … qN, rotation by q1 exact" } else { "inputs q1 … qN" },
+            if structured {
+                "inputs q2 … qN, rotation by q1 exact"
+            } else {
+                "inputs q1 … qN"
+            },
+            set.mfs_per_input,
+            if set.linear_outputs {
+                "linear"
+            } else {
+                "constant"
+            },
+            set.epochs,
+            set.box_margin_rad,
+            set.points_per_joint,
             s.rules,
             s.params,
             s.flops,
             worst(&[NdMatrix::Jt, NdMatrix::Kt]),
             worst(&[NdMatrix::BJinv, NdMatrix::BK]),
-            if gravity { format!(", g {:.2e}", worst(&[NdMatrix::Gravity])) } else { String::new() },
+            if gravity {
+                format!(", g {:.2e}", worst(&[NdMatrix::Gravity]))
+            } else {
+                String::new()
+            },
         ),
-        format!("§4 margins (min eigenvalue of sym(I + Ψ), > 0 required): {}.", margins.join(", ")),
+        format!(
+            "§4 margins (min eigenvalue of sym(I + Ψ), > 0 required): {}.",
+            margins.join(", ")
+        ),
     ];
     let along = errors_along(model, &trained.maps, path_states, path_step_s)?;
     Ok((law, facts, along))
