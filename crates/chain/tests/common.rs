@@ -77,23 +77,28 @@ impl Case {
     }
     /// The CSV rows, as name → value maps.
     pub(crate) fn rows(&self) -> Vec<HashMap<String, f64>> {
-        let mut reader = csv::ReaderBuilder::new()
-            .comment(Some(b'#'))
-            .from_path(data(self.csv))
-            .expect("reference CSV opens");
-        let headers = reader.headers().expect("header").clone();
-        reader
-            .records()
-            .map(|r| {
-                let r = r.expect("record");
-                headers
-                    .iter()
-                    .zip(r.iter())
-                    .map(|(h, v)| (h.to_string(), v.parse().expect("number")))
-                    .collect()
-            })
-            .collect()
+        rows_of(self.csv)
     }
+}
+
+/// The rows of a reference CSV in tests/data (`#` lines are provenance), as name → value maps.
+pub(crate) fn rows_of(file: &str) -> Vec<HashMap<String, f64>> {
+    let mut reader = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .from_path(data(file))
+        .expect("reference CSV opens");
+    let headers = reader.headers().expect("header").clone();
+    reader
+        .records()
+        .map(|r| {
+            let r = r.expect("record");
+            headers
+                .iter()
+                .zip(r.iter())
+                .map(|(h, v)| (h.to_string(), v.parse().expect("number")))
+                .collect()
+        })
+        .collect()
 }
 
 /// `prefix0..prefix{N-1}` of a row.

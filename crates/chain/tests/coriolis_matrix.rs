@@ -8,32 +8,12 @@
 
 use fuzzymap_chain::Chain;
 
-use crate::common::{data, vector, Case, PANDA, PLANAR3, SO100, SO100_ARM3, UR5, UR5_ARM3};
-
-/// The `<arm>_coriolis.csv` rows of a case, as name → value maps.
-fn rows(case: &Case) -> Vec<std::collections::HashMap<String, f64>> {
-    let mut reader = csv::ReaderBuilder::new()
-        .comment(Some(b'#'))
-        .from_path(data(&format!("{}_coriolis.csv", case.name)))
-        .expect("Coriolis reference CSV opens");
-    let headers = reader.headers().expect("header").clone();
-    reader
-        .records()
-        .map(|r| {
-            let r = r.expect("record");
-            headers
-                .iter()
-                .zip(r.iter())
-                .map(|(h, v)| (h.to_string(), v.parse().expect("number")))
-                .collect()
-        })
-        .collect()
-}
+use crate::common::{rows_of, vector, Case, PANDA, PLANAR3, SO100, SO100_ARM3, UR5, UR5_ARM3};
 
 /// The largest |ours − Pinocchio| / max(1, ‖Pinocchio‖∞) of C w and of C q̇ over the states.
 fn worst<const N: usize>(case: &Case) -> (f64, f64) {
     let chain: Chain<f64, N> = case.chain::<f64, N>().chain;
-    let rows = rows(case);
+    let rows = rows_of(&format!("{}_coriolis.csv", case.name));
     assert_eq!(rows.len(), 20, "{}: 20 reference states", case.name);
     let rel = |ours: &[f64; N], reference: &[f64; N]| {
         let scale = reference.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
