@@ -8,6 +8,8 @@
 //!
 //! `cargo bench -p fuzzymap-control --bench nd_fmt -- --warm-up-time 1 --measurement-time 2`
 
+#[path = "../examples/support/fmt_config.rs"]
+mod fmt_config;
 #[path = "../examples/support/nd_arms.rs"]
 #[allow(dead_code)] // `cast` is the example's (Counted states), not the bench's.
 mod nd_arms;
@@ -18,8 +20,8 @@ use criterion::{criterion_main, Criterion};
 use fuzzymap_control::nd::{self, MappedGravity};
 use fuzzymap_control::Gains;
 use fuzzymap_manipulator::{Manipulator, TaskChain};
-use fuzzymap_mapping::nd::{train_nd_maps, JointBox, MapInput, NdBudget, NdMapConfig, NdModel};
-use fuzzymap_mapping::{MfType, OutputType};
+use fuzzymap_mapping::nd::{train_nd_maps, NdModel};
+use fuzzymap_mapping::OutputType;
 use step::{bench_law, Sample};
 
 fn bench_arm<const N: usize>(
@@ -34,19 +36,7 @@ fn bench_arm<const N: usize>(
 {
     let states: Vec<Vec<f64>> = samples.iter().map(|(x, _)| x.q.to_vec()).collect();
     let gravity = Manipulator::has_gravity(&arm);
-    let config = NdMapConfig {
-        inputs: (1..N).map(MapInput::Joint).collect(),
-        mfs: vec![mfs; N - 1],
-        mf_type: MfType::Trimf,
-        output_type: output,
-        epochs: 20,
-        step_size: 0.01,
-        structured: true,
-        gravity,
-        prune: true,
-        domain: JointBox::covering(&states, 0.05, &[if mfs > 2 { 7 } else { 4 }; N]).unwrap(),
-        budget: NdBudget::default(),
-    };
+    let config = fmt_config::fmt_config::<N>(&states, gravity, mfs, output).unwrap();
     let trained = train_nd_maps(&arm, &config, &states, &()).unwrap();
     let maps = trained.maps.to_fmt_maps::<f64, N>().unwrap();
     let gains = Gains::mbt_table2();

@@ -6,14 +6,16 @@
 //!
 //! `cargo run --release -p fuzzymap-control --example nd_fmt_load`
 
+#[path = "support/fmt_config.rs"]
+mod fmt_config;
 #[path = "support/nd_arms.rs"]
 mod nd_arms;
 
 use fuzzymap_control::nd::{self, MappedGravity};
 use fuzzymap_control::{Controller, Gains, JointState, TaskReference};
 use fuzzymap_manipulator::{Manipulator, TaskChain};
-use fuzzymap_mapping::nd::{train_nd_maps, JointBox, MapInput, NdBudget, NdMapConfig, NdModel};
-use fuzzymap_mapping::{MfType, OutputType};
+use fuzzymap_mapping::nd::{train_nd_maps, NdModel};
+use fuzzymap_mapping::OutputType;
 use fuzzymap_real::{Counted, OpCounts};
 
 type Sample<const N: usize> = (JointState<f64, N>, TaskReference<f64, N>);
@@ -52,19 +54,7 @@ where
 {
     let states: Vec<Vec<f64>> = samples.iter().map(|(x, _)| x.q.to_vec()).collect();
     let gravity = Manipulator::has_gravity(&arm);
-    let config = NdMapConfig {
-        inputs: (1..N).map(MapInput::Joint).collect(),
-        mfs: vec![mfs; N - 1],
-        mf_type: MfType::Trimf,
-        output_type: output,
-        epochs: 20,
-        step_size: 0.01,
-        structured: true,
-        gravity,
-        prune: true,
-        domain: JointBox::covering(&states, 0.05, &[if mfs > 2 { 7 } else { 4 }; N])?,
-        budget: NdBudget::default(),
-    };
+    let config = fmt_config::fmt_config::<N>(&states, gravity, mfs, output)?;
     let t = train_nd_maps(&arm, &config, &states, &())?;
     let maps = t.maps.to_fmt_maps::<Counted, N>()?;
     let gains = Gains::mbt_table2();
