@@ -40,6 +40,7 @@ fn trained(structured: bool) -> (ChainModel<3>, NdTrainedMaps) {
         structured,
         gravity: false,
         prune: true,
+        joint_sums: false,
         domain: JointBox {
             ranges: vec![[-0.5, 0.5], [0.6, 1.8], [0.3, 1.5]],
             points: vec![4, 6, 6],
@@ -216,6 +217,7 @@ fn mapped_gravity_of_the_ur5_is_within_its_stated_error_and_adds_to_the_torque()
         structured: true,
         gravity: true,
         prune: true,
+        joint_sums: false,
         domain: JointBox {
             ranges: vec![[-0.5, 0.5], [-1.9, -0.9], [0.6, 1.8]],
             points: vec![3, 7, 7],

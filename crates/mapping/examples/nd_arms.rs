@@ -81,6 +81,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             structured: false,
             gravity,
             prune: true,
+            joint_sums: false,
             domain: JointBox {
                 ranges: c.ranges.to_vec(),
                 points: vec![7, 9, 9],

@@ -28,6 +28,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         structured: false,
         gravity: false,
         prune: true,
+        joint_sums: false,
         domain,
         budget: NdBudget::default(),
     };

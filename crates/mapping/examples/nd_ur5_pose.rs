@@ -32,6 +32,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         structured: false,
         gravity: true,
         prune: true,
+        joint_sums: false,
         domain: JointBox {
             ranges,
             points: vec![4; 6],

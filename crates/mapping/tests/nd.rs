@@ -116,6 +116,7 @@ fn config(structured: bool) -> NdMapConfig {
         structured,
         gravity: false,
         prune: true,
+        joint_sums: false,
         domain: JointBox {
             ranges: vec![[-0.5, 0.5], [0.6, 1.8], [0.3, 1.5]],
             points: vec![4, 6, 6],
@@ -318,6 +319,7 @@ fn six_joint_structured_maps_train_within_budget_and_are_costed() {
         structured: true,
         gravity: true,
         prune: true,
+        joint_sums: false,
         domain: JointBox {
             ranges: vec![
                 [-0.3, 0.3],

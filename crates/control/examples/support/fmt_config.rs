@@ -22,6 +22,7 @@ pub(crate) fn fmt_config<const N: usize>(
         structured: true,
         gravity,
         prune: true,
+        joint_sums: false,
         domain: JointBox::covering(states, 0.05, &[if mfs > 2 { 7 } else { 4 }; N])?,
         budget: NdBudget::default(),
     })

@@ -18,6 +18,7 @@ use crate::error::{ControlError, Result};
 /// | `Task(k)` | m or rad | p_{k+1} |
 /// | `Radius` | m | √(x² + y²) of p |
 /// | `Angle` | rad | atan2(y, x) of p |
+/// | `JointSum { first, last }` | rad | q_{first+1} + … + q_{last+1} (joints on parallel axes) |
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum NdInput {
     /// Joint angle q_{k+1}, k from 0.
@@ -28,6 +29,14 @@ pub enum NdInput {
     Radius,
     /// Cylindrical angle of the tool position, rad.
     Angle,
+    /// The sum of joint angles `first` ..= `last` (from 0): what an element of an arm with
+    /// consecutive parallel axes depends on when it does not see the angles apart.
+    JointSum {
+        /// First joint of the sum, from 0.
+        first: usize,
+        /// Last joint of the sum, from 0 (≥ `first`).
+        last: usize,
+    },
 }
 
 impl NdInput {
@@ -40,6 +49,13 @@ impl NdInput {
             NdInput::Task(k) => p[k],
             NdInput::Radius => (p[0] * p[0] + p[1] * p[1]).sqrt(),
             NdInput::Angle => p[1].atan2(p[0]),
+            NdInput::JointSum { first, last } => {
+                let mut s = q[first];
+                for &v in &q[first + 1..=last] {
+                    s = s + v;
+                }
+                s
+            }
         }
     }
 }
@@ -197,6 +213,13 @@ fn check_slot<R: Real, E: SugenoMap<R>, const N: usize, const M: usize>(
         match *i {
             NdInput::Joint(k) if k >= N => {
                 return Err(bad("joint input", k + 1, "a joint of the arm"))
+            }
+            NdInput::JointSum { first, last } if first > last || last >= N => {
+                return Err(bad(
+                    "joint sum",
+                    last + 1,
+                    "joints first ≤ last of the arm",
+                ))
             }
             NdInput::Task(k) if k >= M => {
                 return Err(bad("task input", k + 1, "a task coordinate"))

@@ -307,7 +307,7 @@ fn validate(raw: RawChainExperiment, source: &str, base: Option<&Path>) -> Resul
     trajectory.check_dim(m, &task.coordinate_names().join(", "))?;
     let sim = sim_settings(raw.simulation, &trajectory, n)?;
     let gains = gains(raw.controllers)?;
-    let mapping = super::mapping::map_settings(raw.mapping)?;
+    let mapping = super::mapping::map_settings(raw.mapping, n, task)?;
     let settings = vec![
         ("urdf".to_string(), file),
         ("tool".to_string(), spec.tool.clone()),

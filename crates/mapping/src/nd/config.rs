@@ -11,7 +11,7 @@ use crate::nd::inputs::MapInput;
 ///
 /// | Name | Example | Unit | Meaning |
 /// |---|---|---|---|
-/// | `inputs` | `["q2", "q3"]` | – | map inputs ([`MapInput`]); structured maps take joints 2… only |
+/// | `inputs` | `["q2", "q3"]` | – | map inputs ([`MapInput`]); structured maps take none that sees joint 1 ([`crate::nd::sees_first_joint`]) |
 /// | `mfs` | `[3, 3]` | – | MFs per input (≥ 2 each) |
 /// | `mf_type` | `trimf` | – | input MF shape |
 /// | `output_type` | `linear` | – | consequent order |
@@ -20,6 +20,7 @@ use crate::nd::inputs::MapInput;
 /// | `structured` | true | – | map Kᵀ and B K⁻¹ of q2… and rotate by q1 exactly ([`crate::nd::base_rotation`]) |
 /// | `gravity` | false | – | also map g(q) |
 /// | `prune` | true | – | drop the inputs an element does not depend on over the grid; constants need no map |
+/// | `joint_sums` | false | – | with `prune`: joints an element sees only through their sum (parallel axes) become one input `q2+q3` (`crate::nd::train_nd_set`) |
 /// | `domain` | – | rad | the joint box and its training grid ([`JointBox`]) |
 /// | `budget` | – | – | size limits ([`NdBudget`]) |
 #[derive(Debug, Clone, PartialEq)]
@@ -42,6 +43,8 @@ pub struct NdMapConfig {
     pub gravity: bool,
     /// Drop inputs an element does not depend on.
     pub prune: bool,
+    /// Merge joints an element sees only through their sum into one input (with `prune`).
+    pub joint_sums: bool,
     /// The domain.
     pub domain: JointBox,
     /// Size limits.
@@ -68,14 +71,6 @@ pub(crate) fn grid_size(mfs: &[usize], mf_type: MfType, output: OutputType) -> (
 }
 
 impl NdMapConfig {
-    /// The MF count of `input`.
-    pub(crate) fn mfs_of(&self, input: MapInput) -> usize {
-        self.inputs
-            .iter()
-            .position(|&i| i == input)
-            .map_or(2, |k| self.mfs[k])
-    }
-
     /// Checks the configuration for an arm of `joints` joints, before anything is allocated.
     ///
     /// # Errors
@@ -101,14 +96,24 @@ impl NdMapConfig {
             if self.inputs[..k].contains(i) {
                 return Err(bad("inputs", format!("{i:?}"), "each input once"));
             }
-            if matches!(i, MapInput::Joint(j) if *j >= joints) {
+            let beyond = match *i {
+                MapInput::Joint(j) => j >= joints,
+                MapInput::JointSum { first, last } => first >= last || last >= joints,
+                _ => false,
+            };
+            if beyond {
                 return Err(bad("inputs", format!("{i:?}"), "a joint of the arm"));
             }
-            if self.structured && !matches!(i, MapInput::Joint(j) if *j >= 1) {
+            let sees_q1 = matches!(
+                i,
+                MapInput::Joint(0) | MapInput::JointSum { first: 0, .. } | MapInput::Angle
+            );
+            if self.structured && sees_q1 {
                 return Err(bad(
                     "inputs",
                     format!("{i:?}"),
-                    "joints q2 … qN for structured maps (q1 is applied exactly as a rotation)",
+                    "no input that turns with joint 1 (q1, theta, a sum with q1) for \
+                     structured maps: q1 is applied exactly as a rotation",
                 ));
             }
         }

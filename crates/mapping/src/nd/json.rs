@@ -69,6 +69,18 @@ impl NdTrainedMaps {
                         .map(|j| format!("q{}", j + 1))
                         .collect::<Vec<_>>()),
                 );
+                o.insert(
+                    "sums".into(),
+                    json!(e
+                        .training
+                        .sums
+                        .iter()
+                        .map(|&(a, b)| (a..=b)
+                            .map(|k| format!("q{}", k + 1))
+                            .collect::<Vec<_>>()
+                            .join("+"))
+                        .collect::<Vec<_>>()),
+                );
             }
             elements.insert(e.element.to_string(), v);
         }
@@ -92,6 +104,7 @@ impl NdTrainedMaps {
             "elements": elements,
             "errors": errors,
             "step_cost": cost(&self.step_cost),
+            "unreduced_step_cost": cost(&self.unreduced_step_cost),
             "margins": margins(&self.margins),
             "trajectory_margins": margins(&self.trajectory_margins),
             "factorisation_residual": self.factorisation_residual.map(num),

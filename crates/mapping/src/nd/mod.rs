@@ -20,6 +20,7 @@
 //! `to_json()` give the error, cost and margin tables.
 
 mod config;
+mod dependence;
 mod domain;
 mod element;
 mod inputs;
@@ -28,16 +29,21 @@ mod mapset;
 mod model;
 mod report;
 mod run;
+mod saving;
 mod structure;
 mod train;
 
 pub use config::NdMapConfig;
 pub use domain::{JointBox, NdBudget};
 pub use element::{NdElement, NdMatrix};
-pub use inputs::{input_name, parse_input, MapInput};
+pub use inputs::{input_name, parse_input, sees_first_joint, MapInput};
 pub use mapset::{NdElementMap, NdElementValue, NdMapSet, NdMapped};
 pub use model::{BaseAxis, ChainModel, NdExact, NdModel, NdTask};
 pub use report::{nd_costs, nd_margins, nd_matrix_errors, NdElementReport, NdErrorStats, NdMargin};
 pub use run::{train_nd_maps, NdTrainedMaps};
-pub use structure::{base_rotation, factorisation_residual, gravity_q1_residual, BaseRotation};
-pub use train::{train_nd_set, NdProgress, NdTrainingSummary};
+pub use structure::{
+    base_rotation, check_structured_inputs, factorisation_residual, gravity_q1_residual,
+    BaseRotation,
+};
+pub use dependence::SAMPLES as SUM_TEST_SAMPLES;
+pub use train::{train_nd_set, NdProgress, NdTrainingSummary, DEPENDENCE_TOLERANCE};

@@ -13,6 +13,7 @@ use crate::nd::model::NdModel;
 use crate::nd::report::{
     nd_costs, nd_margins, nd_matrix_errors, NdElementReport, NdErrorStats, NdMargin,
 };
+use crate::nd::saving::unreduced_step_cost;
 use crate::nd::structure::{factorisation_residual, gravity_q1_residual};
 use crate::nd::train::{exact_grid, train_nd_set, NdProgress};
 
@@ -24,6 +25,7 @@ use crate::nd::train::{exact_grid, train_nd_set, NdProgress};
 /// | `elements` | per element: inputs, rules, parameters, counted operations, training |
 /// | `errors` | per element of the mapped Jᵀ, B J⁻¹ (and g) on the checking grid of the whole domain |
 /// | `step_cost` | one evaluation of the whole set per controller step (inputs, maps, rotation), counted |
+/// | `unreduced_step_cost` | the same step if every element were mapped from all the configured inputs (what pruning, constants and joint sums save) |
 /// | `margins` | §4 over the checking grid |
 /// | `trajectory_margins` | §4 along the given states (empty if none) |
 /// | `factorisation_residual` | structured sets: max relative deviation from Jᵀ = Kᵀ S(q1)ᵀ, B J⁻¹ = B K⁻¹ S(q1)ᵀ on the checking grid |
@@ -39,6 +41,8 @@ pub struct NdTrainedMaps {
     pub errors: BTreeMap<NdElement, NdErrorStats>,
     /// Cost of one step.
     pub step_cost: MapCost,
+    /// Cost of one step without the dependence analysis.
+    pub unreduced_step_cost: MapCost,
     /// Margins over the domain.
     pub margins: Vec<NdMargin>,
     /// Margins along the trajectory.
@@ -79,6 +83,7 @@ pub struct NdTrainedMaps {
 ///     structured: true,
 ///     gravity: false,
 ///     prune: true,
+///     joint_sums: false,
 ///     domain: JointBox { ranges: vec![[-0.5, 0.5], [0.6, 1.6], [0.4, 1.4]], points: vec![5, 9, 9] },
 ///     budget: NdBudget::default(),
 /// };
@@ -96,6 +101,7 @@ pub fn train_nd_maps(
     let check = exact_grid(model, &config.domain.check_grid())?;
     let errors = nd_matrix_errors(&maps, &check)?;
     let (costs, step_cost) = nd_costs(&maps, &check)?;
+    let unreduced_step_cost = unreduced_step_cost(config, &maps, &check)?;
     let margins = nd_margins(&maps, &check)?;
     let along = exact_grid(model, trajectory)?;
     let trajectory_margins = nd_margins(&maps, &along)?;
@@ -138,6 +144,7 @@ pub fn train_nd_maps(
         elements,
         errors,
         step_cost,
+        unreduced_step_cost,
         margins,
         trajectory_margins,
         factorisation_residual,
@@ -169,12 +176,17 @@ impl NdTrainedMaps {
                 c.comparisons
             );
         }
-        let c = &self.step_cost;
-        let _ = writeln!(
-            s,
-            "| **step** | | {} | {} | {} | {} | {} | {} |\n",
-            c.rules, c.params, c.flops, c.divisions, c.transcendentals, c.comparisons
-        );
+        for (label, c) in [
+            ("**step**", &self.step_cost),
+            ("step, all inputs everywhere", &self.unreduced_step_cost),
+        ] {
+            let _ = writeln!(
+                s,
+                "| {label} | | {} | {} | {} | {} | {} | {} |",
+                c.rules, c.params, c.flops, c.divisions, c.transcendentals, c.comparisons
+            );
+        }
+        s.push('\n');
         s.push_str("| element | max abs | rms | max/range | rms/range |\n|---|---|---|---|---|\n");
         for (el, e) in &self.errors {
             let _ = writeln!(

@@ -17,7 +17,16 @@
 use fuzzymap_real::Real;
 
 use crate::error::{MappingError, Result};
+use crate::nd::config::NdMapConfig;
+use crate::nd::inputs::{input_name, sees_first_joint, MapInput};
 use crate::nd::model::{NdModel, NdTask};
+
+/// States of the domain's checking grid on which [`check_structured_inputs`] compares.
+const INVARIANCE_SAMPLES: usize = 64;
+
+/// Relative change (of the input's largest |value|) under which a task input counts as not
+/// turning with joint 1.
+const INVARIANCE_TOLERANCE: f64 = 1e-9;
 
 /// Axes closer to ±z than this (in sin of the angle) are treated as ±z.
 const Z_AXIS_TOLERANCE: f64 = 1e-12;
@@ -50,6 +59,60 @@ pub fn base_rotation(model: &dyn NdModel) -> Result<BaseRotation> {
             ),
         }),
     }
+}
+
+/// Checks that a structured set's inputs do not turn with joint 1: structured maps are
+/// trained at q1 = 0 and evaluated at the measured q and p(q), so an input must have the same
+/// value at q and at (0, q2, …). Joints q2 … qN and their sums always do; x, y, phi, theta
+/// and the orientation never do (refused by name); z does for a vertical first axis and rho
+/// when that axis is the base's z axis, which is checked on the model at up to 64 states of
+/// the whole domain's checking grid (change ≤ 1e-9 of the input's largest |value|).
+///
+/// # Errors
+/// [`MappingError::Config`] (key `inputs`) for an input that sees joint 1;
+/// [`MappingError::Structure`] naming the input and the change found; the model's errors.
+pub fn check_structured_inputs(model: &dyn NdModel, config: &NdMapConfig) -> Result<()> {
+    let task = model.task();
+    if let Some(&i) = config.inputs.iter().find(|&&i| sees_first_joint(i, task)) {
+        return Err(MappingError::Config {
+            key: "inputs".into(),
+            value: input_name(i, task),
+            expected: "for structured maps (q1 applied exactly as a rotation) only inputs that \
+                       do not turn with joint 1: q2 … qN, their sums, z, rho; add q1 (or \
+                       theta) to the inputs for plain maps instead",
+        });
+    }
+    let tasky: Vec<MapInput> = config
+        .inputs
+        .iter()
+        .copied()
+        .filter(|i| matches!(i, MapInput::Task(_) | MapInput::Radius))
+        .collect();
+    if tasky.is_empty() {
+        return Ok(());
+    }
+    let check = config.domain.check_grid();
+    let every = check.len().div_ceil(INVARIANCE_SAMPLES).max(1);
+    for q in check.iter().step_by(every) {
+        let at = model.exact(q)?;
+        let mut q0 = q.clone();
+        q0[0] = 0.0;
+        let at0 = model.exact(&q0)?;
+        for &i in &tasky {
+            let (v, v0) = (i.value(&at.q, &at.p), i.value(&at0.q, &at0.p));
+            if (v - v0).abs() > INVARIANCE_TOLERANCE * v.abs().max(v0.abs()).max(1e-300) {
+                return Err(MappingError::Structure {
+                    reason: format!(
+                        "input {} turns with joint 1 on this arm ({v} at q = {q:?}, {v0} with \
+                         q1 = 0): structured maps cannot take it; add q1 (or theta) to the \
+                         inputs for plain maps, or drop it",
+                        input_name(i, task)
+                    ),
+                });
+            }
+        }
+    }
+    Ok(())
 }
 
 /// A ← A S(q1)ᵀ for N × M row-major matrices, M = 3 or 6 (each 3-block v of a row becomes

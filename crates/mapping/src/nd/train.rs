@@ -7,16 +7,19 @@ use rayon::prelude::*;
 
 use crate::error::{MappingError, Result};
 use crate::nd::config::NdMapConfig;
+use crate::nd::dependence::{merge_sums, moves, sum_blocks, Move};
 use crate::nd::domain::JointBox;
 use crate::nd::element::{NdElement, NdMatrix};
 use crate::nd::inputs::input_name;
 use crate::nd::inputs::MapInput;
 use crate::nd::mapset::{NdElementMap, NdElementValue, NdMapSet};
 use crate::nd::model::{NdExact, NdModel, NdTask};
-use crate::nd::structure::base_rotation;
+use crate::nd::structure::{base_rotation, check_structured_inputs};
 
-/// Relative tolerance under which an element counts as not varying with a joint.
-pub(crate) const DEPENDENCE_TOLERANCE: f64 = 1e-9;
+/// Relative tolerance under which an element counts as not varying with a joint (or with a
+/// move of angle between two joints, [`crate::nd::dependence`]): changes at most this times
+/// the largest |element| of its matrix over the training grid.
+pub const DEPENDENCE_TOLERANCE: f64 = 1e-9;
 
 /// Watches the training of an n-joint map set (no-op defaults; implemented for `()`). Maps
 /// train in parallel: the methods take `&self`.
@@ -40,6 +43,9 @@ pub struct NdTrainingSummary {
     pub element: NdElement,
     /// The joints (from 0) the element varies with over the training grid.
     pub depends_on: Vec<usize>,
+    /// Blocks of joints (first, last, from 0) it sees only through their sum (only searched
+    /// with `joint_sums`).
+    pub sums: Vec<(usize, usize)>,
     /// Training pairs.
     pub pairs: usize,
     /// (epoch, RMSE) of the checking-best system on the checking data; `None` for constants.
@@ -107,7 +113,9 @@ struct Job {
     element: NdElement,
     task: NdTask,
     inputs: Vec<MapInput>,
+    mfs: Vec<usize>,
     depends_on: Vec<usize>,
+    sums: Vec<(usize, usize)>,
     constant: Option<f64>,
 }
 
@@ -117,6 +125,7 @@ fn plan(
     domain: &JointBox,
     elements: &[NdElement],
     trn: &[NdExact],
+    moves: &[Move],
 ) -> Vec<Job> {
     let scale = |m: NdMatrix| {
         elements
@@ -129,19 +138,23 @@ fn plan(
         .iter()
         .map(|&element| {
             let values: Vec<f64> = trn.iter().map(|p| element.of(p)).collect();
-            let depends_on = dependence(
-                domain,
-                &values,
-                DEPENDENCE_TOLERANCE * scale(element.matrix),
-            );
-            let inputs: Vec<MapInput> = config
+            let tol = DEPENDENCE_TOLERANCE * scale(element.matrix);
+            let depends_on = dependence(domain, &values, tol);
+            let (inputs, mfs): (Vec<MapInput>, Vec<usize>) = config
                 .inputs
                 .iter()
-                .copied()
-                .filter(|i| {
+                .zip(&config.mfs)
+                .filter(|(i, _)| {
                     !config.prune || !matches!(i, MapInput::Joint(j) if !depends_on.contains(j))
                 })
-                .collect();
+                .map(|(i, m)| (*i, *m))
+                .unzip();
+            let sums = if config.prune && config.joint_sums {
+                sum_blocks(element, &depends_on, moves, tol)
+            } else {
+                Vec::new()
+            };
+            let (inputs, mfs) = merge_sums(&inputs, &mfs, &sums);
             let mean = values.iter().sum::<f64>() / values.len().max(1) as f64;
             let constant = if config.prune && depends_on.is_empty() {
                 Some(values.first().copied().unwrap_or(0.0))
@@ -152,7 +165,9 @@ fn plan(
                 element,
                 task,
                 inputs,
+                mfs,
                 depends_on,
+                sums,
                 constant,
             }
         })
@@ -168,6 +183,7 @@ fn train_job(
     let summary = |best_chk| NdTrainingSummary {
         element: job.element,
         depends_on: job.depends_on.clone(),
+        sums: job.sums.clone(),
         pairs: trn.len(),
         best_chk,
     };
@@ -186,8 +202,7 @@ fn train_job(
     };
     let d_trn = dataset(job.element, &job.inputs, trn)?;
     let d_chk = dataset(job.element, &job.inputs, chk)?;
-    let mfs: Vec<usize> = job.inputs.iter().map(|&i| config.mfs_of(i)).collect();
-    let init = genfis_grid(&d_trn, &mfs, config.mf_type, config.output_type).map_err(wrap)?;
+    let init = genfis_grid(&d_trn, &job.mfs, config.mf_type, config.output_type).map_err(wrap)?;
     let options = AnfisOptions {
         epochs: config.epochs,
         initial_step: config.step_size,
@@ -246,6 +261,9 @@ pub fn train_nd_set(
         .structured
         .then(|| base_rotation(model))
         .transpose()?;
+    if config.structured {
+        check_structured_inputs(model, config)?;
+    }
     let domain = if config.structured {
         config.domain.with_first_held()
     } else {
@@ -259,7 +277,12 @@ pub fn train_nd_set(
         config.structured,
         config.gravity,
     );
-    let jobs = plan(config, model.task(), &domain, &elements, &trn);
+    let moves = if config.prune && config.joint_sums {
+        moves(model, &domain)?
+    } else {
+        Vec::new()
+    };
+    let jobs = plan(config, model.task(), &domain, &elements, &trn, &moves);
     progress.on_start(jobs.iter().filter(|j| j.constant.is_none()).count());
     let trained: Vec<(NdElementMap, NdTrainingSummary)> = jobs
         .par_iter()

@@ -86,11 +86,16 @@ fn run_n<const N: usize>(exp: &ChainExperiment, out: &Path, print: bool) -> Resu
     let states = path_states(&model, &*trajectory, &start.q, exp.sim.duration_s)?;
     let mut facts_fmt = Vec::new();
     let mut map_errors = fuzzymap_report::NdMapErrors::default();
+    let mut map_tables = None;
     match super::nd_fmt::pd_fmt(exp, &model, &states, FMT_PATH_STEP_S, gravity) {
-        Ok((law, facts, along)) => {
-            controllers.push((NdControllerId::Fmt, law));
-            facts_fmt = facts;
-            map_errors = along;
+        Ok(fmt) => {
+            controllers.push((NdControllerId::Fmt, fmt.law));
+            facts_fmt = fmt.facts;
+            map_errors = fmt.along;
+            map_tables = Some(fmt.tables);
+            if let (true, Some(f)) = (print, fmt.margin_failure) {
+                outln!("WARNING: {f}");
+            }
         }
         Err(e) => facts_fmt.push(format!("PD+FMT not simulated: its maps failed: {e}.")),
     }
@@ -129,7 +134,7 @@ fn run_n<const N: usize>(exp: &ChainExperiment, out: &Path, print: bool) -> Resu
     data.map_errors = map_errors;
     let report = render_nd(&data)?;
     let summary = summary(exp, &conditioning, &start, &done);
-    write(out_dir, &summary, &done, &report)?;
+    write(out_dir, &summary, map_tables.as_ref(), &done, &report)?;
     if print {
         print_results(exp, &conditioning, &report, out)?;
     }
@@ -293,11 +298,16 @@ fn summary<const N: usize>(
 fn write<const N: usize>(
     mut out: OutputDir,
     summary: &Value,
+    map_tables: Option<&Value>,
     done: &[Done<N>],
     report: &NdReport,
 ) -> Result<()> {
     let text = serde_json::to_string_pretty(summary)?;
     out.write("summary.json", (text + "\n").as_bytes())?;
+    if let Some(t) = map_tables {
+        let text = serde_json::to_string_pretty(t)?;
+        out.write("fmt/maps.json", (text + "\n").as_bytes())?;
+    }
     for d in done {
         out.write(Path::new(d.id.info().key).join("log.csv"), &d.csv)?;
     }

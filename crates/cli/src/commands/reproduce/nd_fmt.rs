@@ -1,32 +1,48 @@
 //! PD+FMT on an n-joint arm (issue 14 item 4, from the `ndmaps` work): the maps of Jᵀ and
 //! B J⁻¹ (and of g where gravity does work) trained over the joint box that covers the path,
-//! structured by the rotation about the base's vertical axis when the arm has one.
+//! structured by the rotation about the base's first axis when the inputs allow it.
 //!
-//! Inputs q2 … qN (structured) or q1 … qN (plain, when the first axis is not vertical),
-//! triangular MFs, step size 0.01; the MF count, consequents, epochs, the box margin around the
-//! path's joint states and the grid points per joint from the experiment's `[mapping]`
-//! ([`ChainMapSettings`]; defaults 3, linear, 20, 0.1 rad, 7).
+//! Inputs from `[mapping] inputs` ([`ChainMapSettings`]; default q2 … qN structured, or
+//! q1 … qN plain when the first axis cannot be factored out), triangular MFs, step size 0.01;
+//! the MF count, consequents, epochs, the box margin around the path's joint states, the grid
+//! points per joint and the joint-sum analysis from the experiment's `[mapping]` (defaults
+//! 3, linear, 20, 0.1 rad, 7, off).
 
 use fuzzymap_control::nd::{MappedGravity, PdFmt};
 use fuzzymap_experiment::chain::{BoxedController, ChainExperiment, ChainMapSettings};
 use fuzzymap_manipulator::TaskChain;
 use fuzzymap_mapping::nd::{
-    train_nd_maps, JointBox, MapInput, NdBudget, NdMapConfig, NdMapSet, NdMatrix, NdModel,
+    input_name, train_nd_maps, JointBox, MapInput, NdBudget, NdMapConfig, NdMapSet, NdMatrix,
+    NdModel, NdTask, NdTrainedMaps,
 };
 use fuzzymap_mapping::{MfType, OutputType};
 use fuzzymap_report::NdMapErrors;
+use serde_json::Value;
+
+/// The trained PD+FMT and what the report, the console and `maps.json` say of it.
+pub(super) struct NdFmt<const N: usize> {
+    /// The law.
+    pub law: BoxedController<N>,
+    /// Sentences for the report.
+    pub facts: Vec<String>,
+    /// Mapping errors along the path.
+    pub along: NdMapErrors,
+    /// The maps' error, cost and margin tables (`NdTrainedMaps::to_json`).
+    pub tables: Value,
+    /// Set when §4's precondition fails somewhere: the sentence that says so.
+    pub margin_failure: Option<String>,
+}
 
 fn config(
-    n: usize,
+    inputs: Vec<MapInput>,
     set: &ChainMapSettings,
     structured: bool,
     gravity: bool,
     domain: JointBox,
 ) -> NdMapConfig {
-    let first = usize::from(structured);
     NdMapConfig {
-        inputs: (first..n).map(MapInput::Joint).collect(),
-        mfs: vec![set.mfs_per_input; n - first],
+        mfs: vec![set.mfs_per_input; inputs.len()],
+        inputs,
         mf_type: MfType::Trimf,
         output_type: if set.linear_outputs {
             OutputType::Linear
@@ -38,58 +54,74 @@ fn config(
         structured,
         gravity,
         prune: true,
+        joint_sums: set.joint_sums,
         domain,
         budget: NdBudget::default(),
     }
 }
 
-/// The trained PD+FMT, sentences for the report (what was trained, its errors and §4's
-/// margins over the box) and its mapping errors along the path (`path_states` every
-/// `path_step_s`), or why it could not be built.
+/// Trains the maps as `[mapping]` says: its `inputs` once, or by default q2 … qN structured
+/// and, if the arm has no such structure, q1 … qN plain.
+fn train<const N: usize>(
+    exp: &ChainExperiment,
+    model: &TaskChain<f64, N, N>,
+    path_states: &[Vec<f64>],
+    gravity: bool,
+) -> Result<(NdTrainedMaps, NdMapConfig), String>
+where
+    TaskChain<f64, N, N>: NdModel,
+{
+    let set = &exp.mapping;
+    let domain = JointBox::covering(path_states, set.box_margin_rad, &[set.points_per_joint; N])
+        .map_err(|e| e.to_string())?;
+    let attempt = |c: NdMapConfig| {
+        train_nd_maps(model, &c, path_states, &())
+            .map(|t| (t, c))
+            .map_err(|e| e.to_string())
+    };
+    match &set.inputs {
+        Some(inputs) => attempt(config(
+            inputs.clone(),
+            set,
+            set.structured(exp.task),
+            gravity,
+            domain,
+        )),
+        None => {
+            let structured = config(
+                (1..N).map(MapInput::Joint).collect(),
+                set,
+                true,
+                gravity,
+                domain.clone(),
+            );
+            attempt(structured).or_else(|_| {
+                attempt(config(
+                    (0..N).map(MapInput::Joint).collect(),
+                    set,
+                    false,
+                    gravity,
+                    domain,
+                ))
+            })
+        }
+    }
+}
+
+/// The trained PD+FMT, sentences for the report (what was trained, what the dependence
+/// analysis saved, its errors and §4's margins) and its mapping errors along the path
+/// (`path_states` every `path_step_s`), or why it could not be built.
 pub(super) fn pd_fmt<const N: usize>(
     exp: &ChainExperiment,
     model: &TaskChain<f64, N, N>,
     path_states: &[Vec<f64>],
     path_step_s: f64,
     gravity: bool,
-) -> Result<(BoxedController<N>, Vec<String>, NdMapErrors), String>
+) -> Result<NdFmt<N>, String>
 where
     TaskChain<f64, N, N>: NdModel,
 {
-    let set = &exp.mapping;
-    if N > 3 {
-        return Err(format!(
-            "this path trains PD+FMT for up to 3 joints ({} MFs per input and {} points per \
-             joint give {}^{} rules per element and {}^{N} training points for {N} joints); \
-             `cargo run --release -p fuzzymap-mapping --example nd_ur5_pose` trains and costs \
-             the 6-joint maps instead",
-            set.mfs_per_input,
-            set.points_per_joint,
-            set.mfs_per_input,
-            N - 1,
-            set.points_per_joint,
-        ));
-    }
-    let domain = JointBox::covering(path_states, set.box_margin_rad, &[set.points_per_joint; N])
-        .map_err(|e| e.to_string())?;
-    let (trained, structured) = match train_nd_maps(
-        model,
-        &config(N, set, true, gravity, domain.clone()),
-        path_states,
-        &(),
-    ) {
-        Ok(t) => (t, true),
-        Err(_) => (
-            train_nd_maps(
-                model,
-                &config(N, set, false, gravity, domain),
-                path_states,
-                &(),
-            )
-            .map_err(|e| e.to_string())?,
-            false,
-        ),
-    };
+    let (trained, config) = train(exp, model, path_states, gravity)?;
     let maps = trained
         .maps
         .to_fmt_maps::<f64, N>()
@@ -106,60 +138,141 @@ where
         ),
         None => Box::new(PdFmt::new(model.clone(), gains, maps).map_err(|e| e.to_string())?),
     };
-    let worst = |m: &[NdMatrix]| {
-        trained
-            .errors
-            .iter()
-            .filter(|(e, _)| m.contains(&e.matrix))
-            .map(|(_, s)| s.max_rel_error)
-            .filter(|v| v.is_finite())
-            .fold(0.0, f64::max)
-    };
-    let s = &trained.step_cost;
-    let margins: Vec<String> = trained
-        .margins
+    let (mut facts, margin_failure) = facts(exp, &trained, &config, gravity);
+    if let Some(f) = &margin_failure {
+        facts.push(f.clone());
+    }
+    let along = errors_along(model, &trained.maps, path_states, path_step_s)?;
+    Ok(NdFmt {
+        law,
+        facts,
+        along,
+        tables: trained.to_json(),
+        margin_failure,
+    })
+}
+
+/// The input names of `config` for `task`.
+fn input_list(config: &NdMapConfig, task: NdTask) -> String {
+    config
+        .inputs
         .iter()
-        .map(|m| format!("{:?} {:.4}", m.matrix, m.min_eig))
+        .map(|&i| input_name(i, task))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The worst max error / range of the mapped `matrices`.
+fn worst(trained: &NdTrainedMaps, matrices: &[NdMatrix]) -> f64 {
+    trained
+        .errors
+        .iter()
+        .filter(|(e, _)| matrices.contains(&e.matrix))
+        .map(|(_, s)| s.max_rel_error)
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max)
+}
+
+/// What was trained and what it saved, its errors, and §4's margins; the second value is the
+/// sentence that says §4's precondition fails, if it does (min eigenvalue ≤ 0 over the box or
+/// along the path).
+fn facts(
+    exp: &ChainExperiment,
+    trained: &NdTrainedMaps,
+    config: &NdMapConfig,
+    gravity: bool,
+) -> (Vec<String>, Option<String>) {
+    let set = &exp.mapping;
+    let task = trained.maps.task;
+    let structured = trained.maps.rotation.is_some();
+    let (s, u) = (&trained.step_cost, &trained.unreduced_step_cost);
+    let mapped = trained.elements.iter().filter(|e| e.cost.rules > 0).count();
+    let summed: Vec<String> = trained
+        .elements
+        .iter()
+        .filter(|e| e.inputs.iter().any(|i| i.contains('+')))
+        .map(|e| format!("{} ({})", e.element, e.inputs.join(", ")))
         .collect();
-    let facts = vec![
+    let mut facts = vec![
         format!(
-            "PD+FMT: {} maps ({}; {} trimf per input, {} consequents, {} epochs) over the \
-             joint box around the path ± {} rad, {} points per joint; \
-             one step costs {} rules, {} parameters, {} flops; worst max error / range of the \
-             mapped matrices: Jᵀ {:.2e}, B J⁻¹ {:.2e}{}.",
+            "PD+FMT: {} maps (inputs {}{}; {} trimf per input, {} consequents, {} epochs) over \
+             the joint box around the path ± {} rad, {} points per joint; worst max error / \
+             range of the mapped matrices: Jᵀ {:.2e}, B J⁻¹ {:.2e}{}.",
             if structured { "structured" } else { "plain" },
-            if structured {
-                "inputs q2 … qN, rotation by q1 exact"
-            } else {
-                "inputs q1 … qN"
-            },
+            input_list(config, task),
+            if structured { ", rotation by q1 exact" } else { "" },
             set.mfs_per_input,
-            if set.linear_outputs {
-                "linear"
-            } else {
-                "constant"
-            },
+            if set.linear_outputs { "linear" } else { "constant" },
             set.epochs,
             set.box_margin_rad,
             set.points_per_joint,
-            s.rules,
-            s.params,
-            s.flops,
-            worst(&[NdMatrix::Jt, NdMatrix::Kt]),
-            worst(&[NdMatrix::BJinv, NdMatrix::BK]),
+            worst(trained, &[NdMatrix::Jt, NdMatrix::Kt]),
+            worst(trained, &[NdMatrix::BJinv, NdMatrix::BK]),
             if gravity {
-                format!(", g {:.2e}", worst(&[NdMatrix::Gravity]))
+                format!(", g {:.2e}", worst(trained, &[NdMatrix::Gravity]))
             } else {
                 String::new()
             },
         ),
         format!(
-            "§4 margins (min eigenvalue of sym(I + Ψ), > 0 required): {}.",
-            margins.join(", ")
+            "Dependence analysis (inputs an element does not vary with dropped, constant \
+             elements not mapped{}): {mapped} of {} elements need a map; one step costs {} \
+             rules, {} parameters, {} flops, {} divisions, against {} rules, {} parameters, {} \
+             flops, {} divisions with every element mapped from all {} inputs.",
+            if config.joint_sums {
+                ", joints seen only through their sum merged"
+            } else {
+                ""
+            },
+            trained.elements.len(),
+            s.rules,
+            s.params,
+            s.flops,
+            s.divisions,
+            u.rules,
+            u.params,
+            u.flops,
+            u.divisions,
+            config.inputs.len(),
         ),
     ];
-    let along = errors_along(model, &trained.maps, path_states, path_step_s)?;
-    Ok((law, facts, along))
+    if !summed.is_empty() {
+        facts.push(format!(
+            "Elements that see joints only through their sum ({}): {}.",
+            summed.len(),
+            summed.join("; ")
+        ));
+    }
+    let show = |ms: &[fuzzymap_mapping::nd::NdMargin]| {
+        ms.iter()
+            .map(|m| format!("{:?} {:.4}", m.matrix, m.min_eig))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    facts.push(format!(
+        "§4 margins (min eigenvalue of sym(I + Ψ), > 0 required): {} over the box ({} \
+         points); {} along the path ({} states).",
+        show(&trained.margins),
+        trained.check_points,
+        show(&trained.trajectory_margins),
+        trained.trajectory_margins.first().map_or(0, |m| m.points),
+    ));
+    let failing: Vec<String> = trained
+        .margins
+        .iter()
+        .map(|m| (m, "the box"))
+        .chain(trained.trajectory_margins.iter().map(|m| (m, "the path")))
+        .filter(|(m, _)| !m.holds())
+        .map(|(m, where_)| format!("{:?} {:.4} over {where_}", m.matrix, m.min_eig))
+        .collect();
+    let failure = (!failing.is_empty()).then(|| {
+        format!(
+            "§4's precondition Ψ > −I FAILS for these maps ({}): PD+FMT was simulated \
+             anyway, but the paper's stability argument does not cover it.",
+            failing.join(", ")
+        )
+    });
+    (facts, failure)
 }
 
 /// max |mapped − exact| / max |exact| of Jᵀ, B J⁻¹ (and g when mapped) at each path state.
