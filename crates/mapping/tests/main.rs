@@ -3,5 +3,6 @@
 mod common;
 mod margins;
 mod nd;
+mod nd_dependence;
 mod roundtrip;
 mod training;

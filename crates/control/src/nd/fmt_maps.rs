@@ -215,11 +215,7 @@ fn check_slot<R: Real, E: SugenoMap<R>, const N: usize, const M: usize>(
                 return Err(bad("joint input", k + 1, "a joint of the arm"))
             }
             NdInput::JointSum { first, last } if first > last || last >= N => {
-                return Err(bad(
-                    "joint sum",
-                    last + 1,
-                    "joints first ≤ last of the arm",
-                ))
+                return Err(bad("joint sum", last + 1, "joints first ≤ last of the arm"))
             }
             NdInput::Task(k) if k >= M => {
                 return Err(bad("task input", k + 1, "a task coordinate"))

@@ -41,7 +41,8 @@ pub(crate) fn moves(model: &dyn NdModel, domain: &JointBox) -> Result<Vec<Move>>
     let check = domain.check_grid();
     let every = check.len().div_ceil(SAMPLES).max(1);
     let samples: Vec<Vec<f64>> = check.into_iter().step_by(every).collect();
-    let step = |j: usize| (domain.ranges[j][1] - domain.ranges[j][0]) / (domain.points[j] - 1) as f64;
+    let step =
+        |j: usize| (domain.ranges[j][1] - domain.ranges[j][0]) / (domain.points[j] - 1) as f64;
     let eval = |states: &[Vec<f64>]| -> Result<Vec<NdExact>> {
         states.par_iter().map(|q| model.exact(q)).collect()
     };

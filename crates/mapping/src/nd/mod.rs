@@ -34,6 +34,7 @@ mod structure;
 mod train;
 
 pub use config::NdMapConfig;
+pub use dependence::SAMPLES as SUM_TEST_SAMPLES;
 pub use domain::{JointBox, NdBudget};
 pub use element::{NdElement, NdMatrix};
 pub use inputs::{input_name, parse_input, sees_first_joint, MapInput};
@@ -45,5 +46,4 @@ pub use structure::{
     base_rotation, check_structured_inputs, factorisation_residual, gravity_q1_residual,
     BaseRotation,
 };
-pub use dependence::SAMPLES as SUM_TEST_SAMPLES;
 pub use train::{train_nd_set, NdProgress, NdTrainingSummary, DEPENDENCE_TOLERANCE};

@@ -193,8 +193,9 @@ fn facts(
         .filter(|e| e.inputs.iter().any(|i| i.contains('+')))
         .map(|e| format!("{} ({})", e.element, e.inputs.join(", ")))
         .collect();
-    let mut facts = vec![
-        format!(
+    let mut facts =
+        vec![
+            format!(
             "PD+FMT: {} maps (inputs {}{}; {} trimf per input, {} consequents, {} epochs) over \
              the joint box around the path ± {} rad, {} points per joint; worst max error / \
              range of the mapped matrices: Jᵀ {:.2e}, B J⁻¹ {:.2e}{}.",
@@ -214,28 +215,28 @@ fn facts(
                 String::new()
             },
         ),
-        format!(
-            "Dependence analysis (inputs an element does not vary with dropped, constant \
+            format!(
+                "Dependence analysis (inputs an element does not vary with dropped, constant \
              elements not mapped{}): {mapped} of {} elements need a map; one step costs {} \
              rules, {} parameters, {} flops, {} divisions, against {} rules, {} parameters, {} \
              flops, {} divisions with every element mapped from all {} inputs.",
-            if config.joint_sums {
-                ", joints seen only through their sum merged"
-            } else {
-                ""
-            },
-            trained.elements.len(),
-            s.rules,
-            s.params,
-            s.flops,
-            s.divisions,
-            u.rules,
-            u.params,
-            u.flops,
-            u.divisions,
-            config.inputs.len(),
-        ),
-    ];
+                if config.joint_sums {
+                    ", joints seen only through their sum merged"
+                } else {
+                    ""
+                },
+                trained.elements.len(),
+                s.rules,
+                s.params,
+                s.flops,
+                s.divisions,
+                u.rules,
+                u.params,
+                u.flops,
+                u.divisions,
+                config.inputs.len(),
+            ),
+        ];
     if !summed.is_empty() {
         facts.push(format!(
             "Elements that see joints only through their sum ({}): {}.",
