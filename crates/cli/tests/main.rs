@@ -9,6 +9,7 @@ mod hostile;
 mod ideal_plant;
 mod issue_12_robustness;
 mod issue_14_any_arm;
+mod issue_14_ur5_pose_fmt;
 mod messages;
 mod outputs;
 mod report_text;

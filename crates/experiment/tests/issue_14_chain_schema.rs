@@ -234,3 +234,62 @@ fn mapping_settings_default_are_read_and_checked() {
         }
     }
 }
+
+#[test]
+fn mapping_inputs_are_read_with_their_structure_and_bad_ones_refused() {
+    use fuzzymap_mapping::nd::MapInput;
+    let d = fixture("mapping-inputs", "revolute");
+    let arm = "[arm]\nurdf = \"arm.urdf\"\ntool = \"tip\"\ntask = \"position\"\n";
+    let read = |line: &str| {
+        parse_chain(
+            &format!("{arm}{GAINS}{LINE3}[mapping]\n{line}\n"),
+            "t.toml",
+            Some(&d),
+        )
+        .map(|e| e.mapping)
+    };
+    let set = read("inputs = [\"q2+q3\", \"z\", \"rho\"]\njoint_sums = true").unwrap();
+    assert_eq!(
+        set.inputs,
+        Some(vec![
+            MapInput::JointSum { first: 1, last: 2 },
+            MapInput::Task(2),
+            MapInput::Radius
+        ])
+    );
+    assert!(set.joint_sums && set.structured(TaskKind::Position));
+    // q1, theta, x or y turn with joint 1: plain maps.
+    for list in [
+        "[\"q1\", \"q2\", \"q3\"]",
+        "[\"theta\", \"q2\"]",
+        "[\"x\", \"y\", \"z\"]",
+    ] {
+        let set = read(&format!("inputs = {list}")).unwrap();
+        assert!(!set.structured(TaskKind::Position), "{list}");
+    }
+    assert!(ChainMapSettings::default().structured(TaskKind::Position));
+    let cases = [
+        (
+            "inputs = [\"q4\"]",
+            vec!["mapping.inputs", "\"q4\"", "q1 … q3"],
+        ),
+        (
+            "inputs = [\"phi\"]",
+            vec!["mapping.inputs", "\"phi\"", "x, y, z"],
+        ),
+        (
+            "inputs = [\"q2+q4\"]",
+            vec!["mapping.inputs", "q2+q4", "consecutive"],
+        ),
+        ("inputs = [\"q2\", \"q2\"]", vec!["mapping.inputs", "twice"]),
+        ("inputs = []", vec!["mapping.inputs", "1 to 8"]),
+        ("inputs = \"q2\"", vec!["inputs"]),
+        ("joint_sums = 1", vec!["joint_sums"]),
+    ];
+    for (line, parts) in cases {
+        let e = read(line).unwrap_err().to_string();
+        for p in parts {
+            assert!(e.contains(p), "{line}: {p}: {e}");
+        }
+    }
+}
