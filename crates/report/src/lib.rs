@@ -28,7 +28,9 @@ pub use embedded::{EmbeddedCore, EmbeddedLoad, EmbeddedLoadRow, EmbeddedRole};
 pub use error::{ReportError, Result};
 pub use figures::{figures, Figure};
 pub use html::escape;
-pub use nd::{render_nd, NdMapErrors, NdReport, NdReportData, NdRun};
+pub use nd::{
+    render_nd, NdCostRow, NdMapErrors, NdMapTables, NdMarginRow, NdReport, NdReportData, NdRun,
+};
 pub use robustness::RobustnessData;
 pub use sweep::{sweep_findings, sweep_html, SweepController, SweepData};
 pub use tables::Table;

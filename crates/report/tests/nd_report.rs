@@ -35,6 +35,7 @@ fn data() -> NdReportData {
         runs: vec![run("pd", 3.0), run("mbt", 1.0)],
         notes: vec![],
         map_errors: fuzzymap_report::NdMapErrors::default(),
+        map_tables: fuzzymap_report::NdMapTables::default(),
     }
 }
 
@@ -94,4 +95,51 @@ fn mapping_errors_along_the_path_are_drawn_and_their_caption_follows_the_data() 
         render_nd(&d).is_err(),
         "a series shorter than the times is refused"
     );
+}
+
+#[test]
+fn map_costs_and_margins_are_tabled_and_a_failing_margin_says_no() {
+    let mut d = data();
+    assert!(!render_nd(&d).unwrap().markdown.contains("PD+FMT's maps"));
+    d.map_tables = fuzzymap_report::NdMapTables {
+        cost: vec![
+            fuzzymap_report::NdCostRow {
+                label: "this set (dependence analysis)".into(),
+                maps: 49,
+                rules: 574,
+                params: 3815,
+                flops: 8635,
+                divisions: 265,
+            },
+            fuzzymap_report::NdCostRow {
+                label: "every element from all inputs".into(),
+                maps: 78,
+                rules: 2496,
+                params: 17316,
+                flops: 41328,
+                divisions: 858,
+            },
+        ],
+        margins: vec![
+            fuzzymap_report::NdMarginRow {
+                term: "Ψ2 (Jᵀ)".into(),
+                domain: 0.9947,
+                trajectory: 0.9981,
+            },
+            fuzzymap_report::NdMarginRow {
+                term: "Ψ1 (B J⁻¹)".into(),
+                domain: -0.25,
+                trajectory: 0.5,
+            },
+        ],
+    };
+    let r = render_nd(&d).unwrap();
+    for part in ["PD+FMT's maps", "| 49 | 574 | 3815 | 8635 | 265 |", "41328"] {
+        assert!(r.markdown.contains(part), "{part}");
+    }
+    assert!(r.markdown.contains("| Ψ2 (Jᵀ) | 0.9947 | 0.9981 | yes |"));
+    assert!(r
+        .markdown
+        .contains("| Ψ1 (B J⁻¹) | -0.2500 | 0.5000 | NO |"));
+    assert!(r.html.contains("tab-map-cost") && r.html.contains("tab-map-margins"));
 }

@@ -4,6 +4,9 @@
 //! those belong to the SCARA's (angle, radius) maps.
 
 mod figures;
+mod maps;
+
+pub use maps::{NdCostRow, NdMapTables, NdMarginRow};
 
 use core::fmt::Write as _;
 
@@ -67,6 +70,8 @@ pub struct NdReportData {
     pub notes: Vec<String>,
     /// PD+FMT's mapping errors along the path (empty without PD+FMT).
     pub map_errors: NdMapErrors,
+    /// PD+FMT's cost and margin tables (empty without PD+FMT).
+    pub map_tables: NdMapTables,
 }
 
 /// The mapping errors of PD+FMT's maps along the path: at each time, for each mapped matrix
@@ -216,7 +221,15 @@ pub fn render_nd(data: &NdReportData) -> Result<NdReport> {
     for f in data.facts.iter().chain(&data.notes) {
         let _ = write!(html, "<li>{}</li>", escape_code(f));
     }
-    html.push_str("</ul>\n<h2 id=\"figures\">Figures</h2>\n");
+    html.push_str("</ul>\n");
+    let map_tables = maps::tables(&data.map_tables);
+    if !map_tables.is_empty() {
+        html.push_str("<h2 id=\"maps\">PD+FMT's maps</h2>\n");
+        for t in &map_tables {
+            table(&mut html, t);
+        }
+    }
+    html.push_str("<h2 id=\"figures\">Figures</h2>\n");
     for f in &figures {
         figure(&mut html, f);
     }
@@ -236,6 +249,13 @@ pub fn render_nd(data: &NdReportData) -> Result<NdReport> {
     markdown.push_str("## Before the runs\n\n");
     for f in data.facts.iter().chain(&data.notes) {
         let _ = writeln!(markdown, "- {f}");
+    }
+    if !map_tables.is_empty() {
+        markdown.push_str("\n## PD+FMT's maps\n\n");
+        for t in &map_tables {
+            md_table(&mut markdown, t);
+            markdown.push('\n');
+        }
     }
     markdown.push_str("\n## Figures\n\nThe figures are in report.html: ");
     let names: Vec<&str> = figures.iter().map(|f| f.title.as_str()).collect();

@@ -87,12 +87,14 @@ fn run_n<const N: usize>(exp: &ChainExperiment, out: &Path, print: bool) -> Resu
     let mut facts_fmt = Vec::new();
     let mut map_errors = fuzzymap_report::NdMapErrors::default();
     let mut map_tables = None;
+    let mut report_tables = fuzzymap_report::NdMapTables::default();
     match super::nd_fmt::pd_fmt(exp, &model, &states, FMT_PATH_STEP_S, gravity) {
         Ok(fmt) => {
             controllers.push((NdControllerId::Fmt, fmt.law));
             facts_fmt = fmt.facts;
             map_errors = fmt.along;
             map_tables = Some(fmt.tables);
+            report_tables = fmt.report_tables;
             if let (true, Some(f)) = (print, fmt.margin_failure) {
                 outln!("WARNING: {f}");
             }
@@ -132,6 +134,7 @@ fn run_n<const N: usize>(exp: &ChainExperiment, out: &Path, print: bool) -> Resu
     let mut data = report_data(exp, &conditioning, &start.q, &done);
     data.notes = facts_fmt;
     data.map_errors = map_errors;
+    data.map_tables = report_tables;
     let report = render_nd(&data)?;
     let summary = summary(exp, &conditioning, &start, &done);
     write(out_dir, &summary, map_tables.as_ref(), &done, &report)?;
@@ -254,6 +257,7 @@ fn report_data<const N: usize>(
         runs,
         notes: Vec::new(),
         map_errors: fuzzymap_report::NdMapErrors::default(),
+        map_tables: fuzzymap_report::NdMapTables::default(),
     }
 }
 

@@ -16,7 +16,7 @@ use fuzzymap_mapping::nd::{
     NdModel, NdTask, NdTrainedMaps,
 };
 use fuzzymap_mapping::{MfType, OutputType};
-use fuzzymap_report::NdMapErrors;
+use fuzzymap_report::{NdCostRow, NdMapErrors, NdMapTables, NdMarginRow};
 use serde_json::Value;
 
 /// The trained PD+FMT and what the report, the console and `maps.json` say of it.
@@ -31,6 +31,49 @@ pub(super) struct NdFmt<const N: usize> {
     pub tables: Value,
     /// Set when §4's precondition fails somewhere: the sentence that says so.
     pub margin_failure: Option<String>,
+    /// The report's cost and margin tables.
+    pub report_tables: NdMapTables,
+}
+
+/// The report's tables of `trained`: the step cost with and without the dependence analysis,
+/// and §4's margins.
+fn report_tables(trained: &NdTrainedMaps) -> NdMapTables {
+    let row = |label: &str, maps: usize, c: &fuzzymap_mapping::MapCost| NdCostRow {
+        label: label.to_string(),
+        maps,
+        rules: c.rules,
+        params: c.params,
+        flops: c.flops,
+        divisions: c.divisions,
+    };
+    let mapped = trained.elements.iter().filter(|e| e.cost.rules > 0).count();
+    let margins = trained
+        .margins
+        .iter()
+        .map(|m| NdMarginRow {
+            term: match m.matrix {
+                NdMatrix::Jt => "Ψ2 (Jᵀ)".to_string(),
+                _ => "Ψ1 (B J⁻¹)".to_string(),
+            },
+            domain: m.min_eig,
+            trajectory: trained
+                .trajectory_margins
+                .iter()
+                .find(|t| t.matrix == m.matrix)
+                .map_or(f64::NAN, |t| t.min_eig),
+        })
+        .collect();
+    NdMapTables {
+        cost: vec![
+            row("this set (dependence analysis)", mapped, &trained.step_cost),
+            row(
+                "every element from all inputs",
+                trained.elements.len(),
+                &trained.unreduced_step_cost,
+            ),
+        ],
+        margins,
+    }
 }
 
 fn config(
@@ -149,6 +192,7 @@ where
         along,
         tables: trained.to_json(),
         margin_failure,
+        report_tables: report_tables(&trained),
     })
 }
 
