@@ -1,7 +1,7 @@
 //! The exact terms an n-joint map set is trained on and checked against: the task position
 //! p(q), Jᵀ(q), B(q) J(q)⁻¹ (paper Eq. 10) and g(q), from a `fuzzymap_chain::Chain`.
 
-use fuzzymap_chain::{Chain, JointKind, Placement};
+use fuzzymap_chain::{Chain, JointKind};
 use fuzzymap_manipulator::{Manipulator, TaskChain, TaskKind};
 use nalgebra::{DMatrix, DVector};
 
@@ -57,23 +57,12 @@ impl NdTask {
         self.coordinate_names().len()
     }
 
-    /// The rows of the 6 × N tool Jacobian that make the task Jacobian.
-    pub(crate) fn jacobian_rows(self) -> &'static [usize] {
+    /// The `TaskChain` task of the same coordinates.
+    pub fn kind(self) -> TaskKind {
         match self {
-            NdTask::Position => &[0, 1, 2],
-            NdTask::Planar => &[0, 1, 5],
-            NdTask::Pose => &[0, 1, 2, 3, 4, 5],
-        }
-    }
-
-    /// The task position of a tool placement (position and planar tasks; `None` for the pose,
-    /// whose rotation vector `fuzzymap_manipulator::TaskChain` computes).
-    pub(crate) fn position(self, tool: &Placement<f64>) -> Option<Vec<f64>> {
-        let [x, y, z] = tool.translation;
-        match self {
-            NdTask::Position => Some(vec![x, y, z]),
-            NdTask::Planar => Some(vec![x, y, tool.rotation[1][0].atan2(tool.rotation[0][0])]),
-            NdTask::Pose => None,
+            NdTask::Position => TaskKind::Position,
+            NdTask::Planar => TaskKind::Planar,
+            NdTask::Pose => TaskKind::Pose,
         }
     }
 }
@@ -131,22 +120,26 @@ pub trait NdModel: Sync {
     fn exact(&self, q: &[f64]) -> Result<NdExact>;
 }
 
-/// A chain with a task: the [`NdModel`] of a URDF arm with N = 3 task coordinates.
+/// A chain with a task: the [`NdModel`] of a URDF arm with N = 3 task coordinates. Its terms
+/// come from a `fuzzymap_manipulator::TaskChain` (the laws' own kinematics and dynamics: one
+/// source of p, Jᵀ, B J⁻¹ and g for the maps, the controllers and the simulator).
 #[derive(Debug, Clone)]
 pub struct ChainModel<const N: usize> {
     /// The chain (f64).
     pub chain: Chain<f64, N>,
     /// The task.
     pub task: NdTask,
+    model: TaskChain<f64, N, 3>,
 }
 
 impl<const N: usize> ChainModel<N> {
     /// The model of `chain` with `task`.
     ///
     /// # Errors
-    /// [`MappingError::Config`] for the pose task (use a `TaskChain`, which computes the
-    /// rotation vector) or unless N = 3 (B J⁻¹ needs a square Jacobian; no null-space term is
-    /// implemented).
+    /// [`MappingError::Config`] for the pose task (use a `TaskChain<f64, 6, 6>`) or unless
+    /// N = 3 (B J⁻¹ needs a square Jacobian; no null-space term is implemented);
+    /// [`MappingError::Structure`] when the `TaskChain` refuses the task (a planar task on
+    /// axes that are not all ±z).
     pub fn new(chain: Chain<f64, N>, task: NdTask) -> Result<Self> {
         if N != 3 || task == NdTask::Pose {
             return Err(MappingError::Config {
@@ -156,7 +149,11 @@ impl<const N: usize> ChainModel<N> {
                            Jacobian; no null-space term is implemented",
             });
         }
-        Ok(Self { chain, task })
+        let model =
+            TaskChain::new(chain.clone(), task.kind()).map_err(|e| MappingError::Structure {
+                reason: format!("the {task:?} task on this chain: {e}"),
+            })?;
+        Ok(Self { chain, task, model })
     }
 }
 
@@ -170,7 +167,7 @@ impl<const N: usize> NdModel for ChainModel<N> {
     }
 
     fn has_gravity(&self) -> bool {
-        self.chain.gravity().iter().any(|&g| g != 0.0)
+        NdModel::has_gravity(&self.model)
     }
 
     fn base_axis(&self) -> Option<BaseAxis> {
@@ -178,34 +175,7 @@ impl<const N: usize> NdModel for ChainModel<N> {
     }
 
     fn exact(&self, q: &[f64]) -> Result<NdExact> {
-        let q: [f64; N] = q.try_into().map_err(|_| MappingError::Config {
-            key: "q".into(),
-            value: format!("{} values", q.len()),
-            expected: "one value per moving joint",
-        })?;
-        let (tool, j6) = self.chain.forward_kinematics_and_jacobian(&q);
-        let p = self
-            .task
-            .position(&tool)
-            .ok_or_else(|| MappingError::Config {
-                key: "task".into(),
-                value: "pose".into(),
-                expected: "position or planar for a ChainModel (a TaskChain maps the pose)",
-            })?;
-        let rows = self.task.jacobian_rows();
-        let m = rows.len();
-        let j = DMatrix::from_fn(m, N, |r, c| j6[rows[r]][c]);
-        let b = self.chain.mass_matrix(&q);
-        let b = DMatrix::from_fn(N, N, |r, c| b[r][c]);
-        let bjinv = bjinv(&q, j.clone(), b)?;
-        let g = self.chain.gravity_torque(&q);
-        Ok(NdExact {
-            q: q.to_vec(),
-            p,
-            jt: j.transpose(),
-            bjinv,
-            g: DVector::from_column_slice(&g),
-        })
+        self.model.exact(q)
     }
 }
 
