@@ -56,7 +56,9 @@ pub(super) fn tables(t: &NdMapTables) -> Vec<Table> {
             caption: "PD+FMT's maps: one controller step (inputs, maps, rotation by q1), counted \
                       on the Counted scalar, against the same set with every element mapped \
                       from all the configured inputs (no dropped inputs, no constants, no joint \
-                      sums)."
+                      sums). The second line's rules and parameters are exact; its flops and \
+                      divisions are those of the untrained, evenly spaced systems and depend on \
+                      how many rules fire."
                 .into(),
             header: [
                 "maps of",

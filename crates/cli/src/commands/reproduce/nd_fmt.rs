@@ -35,6 +35,14 @@ pub(super) struct NdFmt<const N: usize> {
     pub report_tables: NdMapTables,
 }
 
+/// The §4 term of a margin's matrix.
+fn psi(m: NdMatrix) -> &'static str {
+    match m {
+        NdMatrix::Jt => "Ψ2 (Jᵀ)",
+        _ => "Ψ1 (B J⁻¹)",
+    }
+}
+
 /// The report's tables of `trained`: the step cost with and without the dependence analysis,
 /// and §4's margins.
 fn report_tables(trained: &NdTrainedMaps) -> NdMapTables {
@@ -51,10 +59,7 @@ fn report_tables(trained: &NdTrainedMaps) -> NdMapTables {
         .margins
         .iter()
         .map(|m| NdMarginRow {
-            term: match m.matrix {
-                NdMatrix::Jt => "Ψ2 (Jᵀ)".to_string(),
-                _ => "Ψ1 (B J⁻¹)".to_string(),
-            },
+            term: psi(m.matrix).to_string(),
             domain: m.min_eig,
             trajectory: trained
                 .trajectory_margins
@@ -65,9 +70,9 @@ fn report_tables(trained: &NdTrainedMaps) -> NdMapTables {
         .collect();
     NdMapTables {
         cost: vec![
-            row("this set (dependence analysis)", mapped, &trained.step_cost),
+            row("this set", mapped, &trained.step_cost),
             row(
-                "every element from all inputs",
+                "all elements, all inputs",
                 trained.elements.len(),
                 &trained.unreduced_step_cost,
             ),
@@ -290,7 +295,7 @@ fn facts(
     }
     let show = |ms: &[fuzzymap_mapping::nd::NdMargin]| {
         ms.iter()
-            .map(|m| format!("{:?} {:.4}", m.matrix, m.min_eig))
+            .map(|m| format!("{} {:.4}", psi(m.matrix), m.min_eig))
             .collect::<Vec<_>>()
             .join(", ")
     };
@@ -308,7 +313,7 @@ fn facts(
         .map(|m| (m, "the box"))
         .chain(trained.trajectory_margins.iter().map(|m| (m, "the path")))
         .filter(|(m, _)| !m.holds())
-        .map(|(m, where_)| format!("{:?} {:.4} over {where_}", m.matrix, m.min_eig))
+        .map(|(m, where_)| format!("{} {:.4} over {where_}", psi(m.matrix), m.min_eig))
         .collect();
     let failure = (!failing.is_empty()).then(|| {
         format!(
