@@ -1,11 +1,10 @@
 //! The complete model-based law (Slotine–Li in operational space) for n joints.
 
-use core::marker::PhantomData;
-
 use fuzzymap_manipulator::{mat_t_vec, Manipulator};
 use fuzzymap_real::Real;
 
-use super::{ExactGravity, GravityTerm, NoGravity, Tracking};
+use super::law::{SlotineLi, TaskLaw};
+use super::{GravityTerm, NoGravity, Tracking};
 use crate::error::Result;
 use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 
@@ -23,62 +22,10 @@ use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 ///
 /// # Errors (per step)
 /// A singular J; non-finite inputs; a failing gravity map.
-#[derive(Debug, Clone)]
-pub struct FullModel<A, R, const N: usize, G = NoGravity> {
-    arm: A,
-    gains: Gains<R>,
-    gravity: G,
-    joints: PhantomData<[R; N]>,
-}
-
-impl<A: Manipulator<R, N, N>, R: Real, const N: usize> FullModel<A, R, N, NoGravity> {
-    /// The law for `arm` with `gains` and no gravity term ([`NoGravity`]).
-    ///
-    /// # Errors
-    /// [`crate::ControlError::InvalidGain`].
-    pub fn new(arm: A, gains: Gains<R>) -> Result<Self> {
-        Self::with_gravity(arm, gains, NoGravity)
-    }
-}
-
-impl<A: Manipulator<R, N, N>, R: Real, const N: usize> FullModel<A, R, N, ExactGravity> {
-    /// The law for `arm` with `gains` plus the model's exact g(q) ([`ExactGravity`]).
-    ///
-    /// # Errors
-    /// [`crate::ControlError::InvalidGain`].
-    pub fn with_exact_gravity(arm: A, gains: Gains<R>) -> Result<Self> {
-        Self::with_gravity(arm, gains, ExactGravity)
-    }
-}
-
-impl<A: Manipulator<R, N, N>, R: Real, const N: usize, G: GravityTerm<R, N>> FullModel<A, R, N, G> {
-    /// The complete law for `arm` with `gains` and a gravity term.
-    ///
-    /// # Errors
-    /// [`crate::ControlError::InvalidGain`].
-    pub fn with_gravity(arm: A, gains: Gains<R>, gravity: G) -> Result<Self> {
-        gains.validate()?;
-        Ok(FullModel {
-            arm,
-            gains,
-            gravity,
-            joints: PhantomData,
-        })
-    }
-
-    /// The gains.
-    pub fn gains(&self) -> Gains<R> {
-        self.gains
-    }
-
-    /// The manipulator model.
-    pub fn arm(&self) -> &A {
-        &self.arm
-    }
-}
+pub type FullModel<A, R, const N: usize, G = NoGravity> = TaskLaw<SlotineLi, A, R, N, G>;
 
 impl<A: Manipulator<R, N, N>, R: Real, const N: usize, G: GravityTerm<R, N>> Controller<R, N, N>
-    for FullModel<A, R, N, G>
+    for TaskLaw<SlotineLi, A, R, N, G>
 {
     fn torque(
         &mut self,

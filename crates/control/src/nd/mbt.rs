@@ -1,11 +1,10 @@
 //! PD+MBT (paper Eq. 10) for n joints.
 
-use core::marker::PhantomData;
-
 use fuzzymap_manipulator::{mat_t_vec, Manipulator};
 use fuzzymap_real::Real;
 
-use super::{ExactGravity, GravityTerm, NoGravity, Tracking};
+use super::law::{Eq10, TaskLaw};
+use super::{GravityTerm, NoGravity, Tracking};
 use crate::error::Result;
 use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 
@@ -19,62 +18,10 @@ use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 /// # Errors (per step)
 /// A singular J ([`crate::ControlError::Arm`] carrying det J for the SCARA,
 /// [`crate::ControlError::Manipulator`] otherwise); non-finite inputs; a failing gravity map.
-#[derive(Debug, Clone)]
-pub struct PdMbt<A, R, const N: usize, G = NoGravity> {
-    arm: A,
-    gains: Gains<R>,
-    gravity: G,
-    joints: PhantomData<[R; N]>,
-}
-
-impl<A: Manipulator<R, N, N>, R: Real, const N: usize> PdMbt<A, R, N, NoGravity> {
-    /// The law for `arm` with `gains` and no gravity term ([`NoGravity`]).
-    ///
-    /// # Errors
-    /// [`crate::ControlError::InvalidGain`].
-    pub fn new(arm: A, gains: Gains<R>) -> Result<Self> {
-        Self::with_gravity(arm, gains, NoGravity)
-    }
-}
-
-impl<A: Manipulator<R, N, N>, R: Real, const N: usize> PdMbt<A, R, N, ExactGravity> {
-    /// The law for `arm` with `gains` plus the model's exact g(q) ([`ExactGravity`]).
-    ///
-    /// # Errors
-    /// [`crate::ControlError::InvalidGain`].
-    pub fn with_exact_gravity(arm: A, gains: Gains<R>) -> Result<Self> {
-        Self::with_gravity(arm, gains, ExactGravity)
-    }
-}
-
-impl<A: Manipulator<R, N, N>, R: Real, const N: usize, G: GravityTerm<R, N>> PdMbt<A, R, N, G> {
-    /// PD+MBT for `arm` with `gains` and the gravity term `gravity`.
-    ///
-    /// # Errors
-    /// [`crate::ControlError::InvalidGain`].
-    pub fn with_gravity(arm: A, gains: Gains<R>, gravity: G) -> Result<Self> {
-        gains.validate()?;
-        Ok(PdMbt {
-            arm,
-            gains,
-            gravity,
-            joints: PhantomData,
-        })
-    }
-
-    /// The gains.
-    pub fn gains(&self) -> Gains<R> {
-        self.gains
-    }
-
-    /// The manipulator model.
-    pub fn arm(&self) -> &A {
-        &self.arm
-    }
-}
+pub type PdMbt<A, R, const N: usize, G = NoGravity> = TaskLaw<Eq10, A, R, N, G>;
 
 impl<A: Manipulator<R, N, N>, R: Real, const N: usize, G: GravityTerm<R, N>> Controller<R, N, N>
-    for PdMbt<A, R, N, G>
+    for TaskLaw<Eq10, A, R, N, G>
 {
     fn torque(
         &mut self,

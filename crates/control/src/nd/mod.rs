@@ -6,12 +6,14 @@
 mod fmt;
 mod fmt_maps;
 mod full;
+mod law;
 mod mbt;
 mod pd;
 
 pub use fmt::PdFmt;
 pub use fmt_maps::{NdFmtMaps, NdGravityMap, NdInput, NdMappedTerms, NdRotation, NdSlot};
 pub use full::FullModel;
+pub use law::{Eq10, PdLaw, SlotineLi, TaskLaw};
 pub use mbt::PdMbt;
 pub use pd::Pd;
 

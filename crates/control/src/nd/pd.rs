@@ -1,11 +1,10 @@
 //! PD in operational space for n joints.
 
-use core::marker::PhantomData;
-
 use fuzzymap_manipulator::{mat_t_vec, Manipulator};
 use fuzzymap_real::Real;
 
-use super::{ExactGravity, GravityTerm, NoGravity, Tracking};
+use super::law::{PdLaw, TaskLaw};
+use super::{GravityTerm, NoGravity, Tracking};
 use crate::error::Result;
 use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 
@@ -25,62 +24,10 @@ use crate::types::{check_torque, Controller, Gains, JointState, TaskReference};
 /// assert!(tau[0].abs() < 1e-9 && tau[1].abs() < 1e-9);
 /// # Ok::<(), fuzzymap_control::ControlError>(())
 /// ```
-#[derive(Debug, Clone)]
-pub struct Pd<A, R, const N: usize, G = NoGravity> {
-    arm: A,
-    gains: Gains<R>,
-    gravity: G,
-    joints: PhantomData<[R; N]>,
-}
-
-impl<A: Manipulator<R, N, N>, R: Real, const N: usize> Pd<A, R, N, NoGravity> {
-    /// The law for `arm` with `gains` and no gravity term ([`NoGravity`]).
-    ///
-    /// # Errors
-    /// [`crate::ControlError::InvalidGain`].
-    pub fn new(arm: A, gains: Gains<R>) -> Result<Self> {
-        Self::with_gravity(arm, gains, NoGravity)
-    }
-}
-
-impl<A: Manipulator<R, N, N>, R: Real, const N: usize> Pd<A, R, N, ExactGravity> {
-    /// The law for `arm` with `gains` plus the model's exact g(q) ([`ExactGravity`]).
-    ///
-    /// # Errors
-    /// [`crate::ControlError::InvalidGain`].
-    pub fn with_exact_gravity(arm: A, gains: Gains<R>) -> Result<Self> {
-        Self::with_gravity(arm, gains, ExactGravity)
-    }
-}
-
-impl<A: Manipulator<R, N, N>, R: Real, const N: usize, G: GravityTerm<R, N>> Pd<A, R, N, G> {
-    /// PD for `arm` with `gains` (kp N/m, kd N s/m) and a gravity term.
-    ///
-    /// # Errors
-    /// [`crate::ControlError::InvalidGain`].
-    pub fn with_gravity(arm: A, gains: Gains<R>, gravity: G) -> Result<Self> {
-        gains.validate()?;
-        Ok(Pd {
-            arm,
-            gains,
-            gravity,
-            joints: PhantomData,
-        })
-    }
-
-    /// The gains.
-    pub fn gains(&self) -> Gains<R> {
-        self.gains
-    }
-
-    /// The manipulator model.
-    pub fn arm(&self) -> &A {
-        &self.arm
-    }
-}
+pub type Pd<A, R, const N: usize, G = NoGravity> = TaskLaw<PdLaw, A, R, N, G>;
 
 impl<A: Manipulator<R, N, N>, R: Real, const N: usize, G: GravityTerm<R, N>> Controller<R, N, N>
-    for Pd<A, R, N, G>
+    for TaskLaw<PdLaw, A, R, N, G>
 {
     fn torque(
         &mut self,
