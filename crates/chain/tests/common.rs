@@ -8,7 +8,7 @@ use fuzzymap_chain::{ChainSpec, UrdfChain};
 /// The folder of the copied reference data.
 pub(crate) fn data(file: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data")
+        .join("../chain/tests/data") // also right when fuzzymap-manipulator's tests include this file
         .join(file)
 }
 

@@ -19,7 +19,7 @@ fn rows(kind: TaskKind) -> &'static [usize] {
 
 /// Worst relative deviation of (p, J, J̇ q̇) over the case's states.
 fn against_pinocchio<const N: usize, const M: usize>(case: &Case, kind: TaskKind) -> [f64; 3] {
-    let arm = TaskChain::<f64, N, M>::new(case.chain::<N>(), kind).unwrap();
+    let arm = TaskChain::<f64, N, M>::new(case.chain::<f64, N>().chain, kind).unwrap();
     let mut worst = [0.0_f64; 3];
     for row in &case.rows() {
         let q: [f64; N] = vector(row, "q");
@@ -95,7 +95,7 @@ fn task_rows_equal_pinocchio() {
 
 /// J equals ∂k/∂q by central differences for the coordinate tasks.
 fn jacobian_is_derivative<const N: usize>(case: &Case, kind: TaskKind) {
-    let arm = TaskChain::<f64, N, 3>::new(case.chain::<N>(), kind).unwrap();
+    let arm = TaskChain::<f64, N, 3>::new(case.chain::<f64, N>().chain, kind).unwrap();
     let h = 1e-6;
     for row in case.rows().iter().take(40) {
         let q: [f64; N] = vector(row, "q");
@@ -126,7 +126,7 @@ fn coordinate_jacobians_are_derivatives() {
 
 #[test]
 fn solve_task_inverts_the_jacobian() {
-    let arm = TaskChain::<f64, 6, 6>::new(UR5.chain::<6>(), TaskKind::Pose).unwrap();
+    let arm = TaskChain::<f64, 6, 6>::new(UR5.chain::<f64, 6>().chain, TaskKind::Pose).unwrap();
     let mut solved = 0;
     for row in UR5.rows().iter().take(50) {
         let q: [f64; 6] = vector(row, "q");
@@ -143,7 +143,7 @@ fn solve_task_inverts_the_jacobian() {
 
 #[test]
 fn pose_error_is_the_rotation_between_desired_and_actual() {
-    let arm = TaskChain::<f64, 6, 6>::new(UR5.chain::<6>(), TaskKind::Pose).unwrap();
+    let arm = TaskChain::<f64, 6, 6>::new(UR5.chain::<f64, 6>().chain, TaskKind::Pose).unwrap();
     let row = &UR5.rows()[3];
     let q: [f64; 6] = vector(row, "q");
     let posture = arm.posture(&q);
@@ -180,27 +180,29 @@ fn log(r: &[[f64; 3]; 3]) -> [f64; 3] {
 
 #[test]
 fn refusals_name_the_problem() {
-    let panda = TaskChain::<f64, 7, 3>::new(PANDA.chain::<7>(), TaskKind::Position).unwrap();
+    let panda =
+        TaskChain::<f64, 7, 3>::new(PANDA.chain::<f64, 7>().chain, TaskKind::Position).unwrap();
     let posture = panda.posture(&[0.1; 7]);
     let j = panda.task_jacobian(&posture);
     let err = panda.solve_task(&posture, &j, &[0.0; 3]).unwrap_err();
     assert_eq!(err, ManipulatorError::NotSquare { joints: 7, task: 3 });
     assert!(err.to_string().contains("no null-space term"));
     assert!(matches!(
-        TaskChain::<f64, 3, 6>::new(UR5_ARM3.chain::<3>(), TaskKind::Position),
+        TaskChain::<f64, 3, 6>::new(UR5_ARM3.chain::<f64, 3>().chain, TaskKind::Position),
         Err(ManipulatorError::TaskDimension {
             expected: 3,
             found: 6,
             ..
         })
     ));
-    let planar = TaskChain::<f64, 3, 3>::new(UR5_ARM3.chain::<3>(), TaskKind::Planar);
+    let planar = TaskChain::<f64, 3, 3>::new(UR5_ARM3.chain::<f64, 3>().chain, TaskKind::Planar);
     assert!(
         matches!(planar, Err(ManipulatorError::NotPlanar { joint: 1, .. })),
         "{planar:?}"
     );
     // A planar arm cannot move its tool along z: the position task's J has a zero row.
-    let flat = TaskChain::<f64, 3, 3>::new(PLANAR3.chain::<3>(), TaskKind::Position).unwrap();
+    let flat =
+        TaskChain::<f64, 3, 3>::new(PLANAR3.chain::<f64, 3>().chain, TaskKind::Position).unwrap();
     let posture = flat.posture(&[0.3, 0.5, -0.4]);
     let j = flat.task_jacobian(&posture);
     let singular = flat.solve_task(&posture, &j, &[0.1, 0.0, 0.0]);
@@ -215,6 +217,7 @@ fn refusals_name_the_problem() {
         ),
         "{singular:?}"
     );
-    let ur5 = TaskChain::<f64, 3, 3>::new(UR5_ARM3.chain::<3>(), TaskKind::Position).unwrap();
+    let ur5 =
+        TaskChain::<f64, 3, 3>::new(UR5_ARM3.chain::<f64, 3>().chain, TaskKind::Position).unwrap();
     assert_eq!(ur5.task_coordinate_names(), ["x", "y", "z"]);
 }
