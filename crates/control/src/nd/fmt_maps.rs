@@ -50,11 +50,7 @@ impl NdInput {
             NdInput::Radius => (p[0] * p[0] + p[1] * p[1]).sqrt(),
             NdInput::Angle => p[1].atan2(p[0]),
             NdInput::JointSum { first, last } => {
-                let mut s = q[first];
-                for &v in &q[first + 1..=last] {
-                    s = s + v;
-                }
-                s
+                q[first + 1..=last].iter().fold(q[first], |s, &v| s + v)
             }
         }
     }

@@ -72,9 +72,10 @@ impl ChainMapSettings {
         let Ok(task) = NdTask::try_from(task) else {
             return false;
         };
-        self.inputs
-            .as_ref()
-            .is_none_or(|l| !l.iter().any(|&i| sees_first_joint(i, task)))
+        match &self.inputs {
+            None => true,
+            Some(l) => !l.iter().any(|&i| sees_first_joint(i, task)),
+        }
     }
 }
 
