@@ -1,8 +1,11 @@
 //! Fuzzy maps of n inputs for serial arms read from URDF (issue 14 item 4): any subset of
-//! joint angles, task or cylindrical coordinates as inputs; grid partitions checked against a
-//! budget; every element costed (rules, parameters, counted operations) beside its error;
-//! structured maps that factor out the first joint's rotation; §4's margins over the n-joint
-//! domain and along a trajectory.
+//! joint angles, sums of consecutive joints, task or cylindrical coordinates as inputs; grid
+//! partitions checked against a budget; every element costed (rules, parameters, counted
+//! operations) beside its error, and against the same set without the dependence analysis;
+//! structured maps that factor out the first joint's rotation (their inputs must not turn with
+//! joint 1: [`check_structured_inputs`]); per element, the inputs it does not vary with dropped,
+//! constants unmapped and, with `joint_sums`, joints it sees only through their sum merged into
+//! one input (`dependence`); §4's margins over the n-joint domain and along a trajectory.
 //!
 //! The entry point:
 //!
