@@ -60,16 +60,9 @@ pub(super) fn tables(t: &NdMapTables) -> Vec<Table> {
                       divisions are those of the untrained, evenly spaced systems and depend on \
                       how many rules fire."
                 .into(),
-            header: [
-                "maps of",
-                "maps",
-                "rules",
-                "parameters",
-                "flops",
-                "divisions",
-            ]
-            .map(String::from)
-            .to_vec(),
+            header: ["set", "maps", "rules", "parameters", "flops", "divisions"]
+                .map(String::from)
+                .to_vec(),
             rows: t
                 .cost
                 .iter()
