@@ -45,6 +45,21 @@ pub struct Args {
     /// Parallel QEMU runs.
     #[arg(long, default_value_t = 2)]
     pub jobs: usize,
+    /// States every n-joint firmware runs (planar3, ur5-position, so100-position).
+    #[arg(long, default_value_t = 100)]
+    pub nd_states: usize,
+    /// Of those, how many the instruction trace measures.
+    #[arg(long, default_value_t = 10)]
+    pub nd_traced: usize,
+}
+
+/// One firmware to measure: its binary, the host's torques and the symbol of its states table.
+struct Job<'a> {
+    target: Target,
+    bin: String,
+    host: &'a [Vec<f32>],
+    samples: &'static str,
+    traced: usize,
 }
 
 /// The firmware's cargo profile, as reported.
@@ -69,6 +84,12 @@ pub fn run(args: &Args) -> Result<bool> {
         "--traced {} must be in 1..=--states {}",
         args.traced,
         args.states
+    );
+    anyhow::ensure!(
+        args.nd_traced >= 1 && args.nd_traced <= args.nd_states,
+        "--nd-traced {} must be in 1..=--nd-states {}",
+        args.nd_traced,
+        args.nd_states
     );
     let root = repo_root();
     crate::lockfile::check_same(
@@ -99,25 +120,65 @@ pub fn run(args: &Args) -> Result<bool> {
     )?;
     let host_maps = crate::maps::HostMaps::new(&maps)?;
     progress(start, "maps ready and baked (gen/maps.rs)");
-    let host: BTreeMap<Law, Vec<_>> = Law::ALL
+    let host: BTreeMap<Law, Vec<Vec<f32>>> = Law::ALL
         .iter()
-        .map(|&law| Ok((law, set.host_torques(law, &host_maps)?)))
+        .map(|&law| {
+            let t = set.host_torques(law, &host_maps)?;
+            Ok((law, t.iter().map(|v| v.to_vec()).collect()))
+        })
         .collect::<Result<_>>()?;
+    let nd_stride = (args.nd_states / args.nd_traced).max(1);
+    let mut nd_sets = Vec::new();
+    for e in crate::nd::EXPERIMENTS {
+        progress(
+            start,
+            &format!(
+                "{}: PD+MBT closed loop for the states, PD+FMT's maps trained as reproduce does",
+                e.1
+            ),
+        );
+        nd_sets.push(crate::nd::prepare(
+            &root,
+            e,
+            args.nd_states,
+            nd_stride,
+            &gen,
+        )?);
+    }
     progress(start, "building the firmware for both targets (release)");
     build(&gen)?;
-    let jobs: Vec<(Target, Law)> = TARGETS
-        .iter()
-        .flat_map(|&t| Law::ALL.iter().map(move |&l| (t, l)))
-        .collect();
+    let mut jobs: Vec<Job<'_>> = Vec::new();
+    for &t in &TARGETS {
+        for &law in &Law::ALL {
+            jobs.push(Job {
+                target: t,
+                bin: law.name().to_string(),
+                host: &host[&law],
+                samples: "fuzzymap_firmware::states::SAMPLES",
+                traced: args.traced,
+            });
+        }
+        for e in &nd_sets {
+            for (law, torques) in &e.host {
+                jobs.push(Job {
+                    target: t,
+                    bin: law.bin(e.key),
+                    host: torques,
+                    samples: samples_symbol(e.key),
+                    traced: args.nd_traced,
+                });
+            }
+        }
+    }
     let results = Mutex::new(BTreeMap::new());
-    let queue = Mutex::new(jobs.into_iter());
+    let queue = Mutex::new(jobs.iter());
     std::thread::scope(|s| {
         for _ in 0..args.jobs.max(1) {
             s.spawn(|| {
-                while let Some((t, law)) = queue.lock().ok().and_then(|mut q| q.next()) {
-                    let r = measure_one(&t, law, &out, &host[&law], args.traced, start);
+                while let Some(job) = queue.lock().ok().and_then(|mut q| q.next()) {
+                    let r = measure_one(job, &out, start);
                     if let Ok(mut m) = results.lock() {
-                        m.insert((t.key, law), r);
+                        m.insert((job.target.key, job.bin.clone()), r);
                     }
                 }
             });
@@ -143,35 +204,51 @@ pub fn run(args: &Args) -> Result<bool> {
                 .into(),
             rustc: rustc_version(),
         },
+        nd: BTreeMap::new(),
     };
     let mut ok = true;
+    let mut checked = |t: &Target, bin: &str| -> Result<ControllerReport> {
+        let r = results
+            .get(&(t.key, bin.to_string()))
+            .context("missing result")?
+            .as_ref()
+            .map_err(|e| anyhow::anyhow!("{bin} on {}: {e:#}", t.key))?;
+        ok &= verdict_ok(r, bin, t.key);
+        Ok(r.clone())
+    };
+    for e in &nd_sets {
+        let mut targets = BTreeMap::new();
+        for t in &TARGETS {
+            let mut laws = BTreeMap::new();
+            for (law, _) in &e.host {
+                laws.insert(law.name().to_string(), checked(t, &law.bin(e.key))?);
+            }
+            targets.insert(t.key.to_string(), laws);
+        }
+        report.nd.insert(
+            e.key.to_string(),
+            crate::schema::NdExperimentReport {
+                experiment: e.file.to_string(),
+                joints: crate::nd::N,
+                gravity: e.gravity,
+                maps: e.maps_described.clone(),
+                states: args.nd_states,
+                states_traced: args.nd_traced,
+                states_source: format!(
+                    "{} samples of the experiment's closed loop of PD+MBT (f64, {} g, the \
+                     experiment's plant and rate), evenly spaced in time, rounded to f32; run \
+                     in stride-{nd_stride} order",
+                    args.nd_states,
+                    if e.gravity { "exact" } else { "no" }
+                ),
+                targets,
+            },
+        );
+    }
     for t in &TARGETS {
         let mut controllers = BTreeMap::new();
         for &law in &Law::ALL {
-            let r = results
-                .get(&(t.key, law))
-                .context("missing result")?
-                .as_ref()
-                .map_err(|e| anyhow::anyhow!("{} on {}: {e:#}", law.name(), t.key))?;
-            if r.max_ulp_vs_host != 0 {
-                eprintln!(
-                    "MISMATCH: {} on {}: torques differ from the host by up to {} ulp",
-                    law.name(),
-                    t.key,
-                    r.max_ulp_vs_host
-                );
-                ok = false;
-            }
-            if r.heap_bytes != 0 || r.alloc_linked {
-                eprintln!(
-                    "HEAP: {} on {} links an allocation routine ({} heap bytes)",
-                    law.name(),
-                    t.key,
-                    r.heap_bytes
-                );
-                ok = false;
-            }
-            controllers.insert(law.name().to_string(), r.clone());
+            controllers.insert(law.name().to_string(), checked(t, law.name())?);
         }
         report.targets.insert(
             t.key.to_string(),
@@ -248,20 +325,44 @@ fn build(gen: &Path) -> Result<()> {
     Ok(())
 }
 
-fn measure_one(
-    t: &Target,
-    law: Law,
-    out: &Path,
-    host: &[fuzzymap_arm::Vec2<f32>],
-    traced: usize,
-    start: Instant,
-) -> Result<ControllerReport> {
+/// The symbol of the states table of n-joint experiment `key`.
+fn samples_symbol(key: &str) -> &'static str {
+    match key {
+        "planar3" => "fuzzymap_firmware::nd::planar3::SAMPLES",
+        "ur5_position" => "fuzzymap_firmware::nd::ur5_position::SAMPLES",
+        _ => "fuzzymap_firmware::nd::so100_position::SAMPLES",
+    }
+}
+
+/// False (and a message) when a firmware's torques differ from the host's or it links an
+/// allocation routine.
+fn verdict_ok(r: &ControllerReport, bin: &str, target: &str) -> bool {
+    let mut ok = true;
+    if r.max_ulp_vs_host != 0 {
+        eprintln!(
+            "MISMATCH: {bin} on {target}: torques differ from the host by up to {} ulp",
+            r.max_ulp_vs_host
+        );
+        ok = false;
+    }
+    if r.heap_bytes != 0 || r.alloc_linked {
+        eprintln!(
+            "HEAP: {bin} on {target} links an allocation routine ({} heap bytes)",
+            r.heap_bytes
+        );
+        ok = false;
+    }
+    ok
+}
+
+fn measure_one(job: &Job<'_>, out: &Path, start: Instant) -> Result<ControllerReport> {
+    let (t, name, host, traced) = (&job.target, job.bin.as_str(), job.host, job.traced);
     let built = repo_root()
         .join("embedded/target")
         .join(t.triple)
         .join("release")
-        .join(law.name());
-    let rel = format!("elf/{}/{}.elf", t.key, law.name());
+        .join(name);
+    let rel = format!("elf/{}/{}.elf", t.key, name);
     let elf_path = out.join(&rel);
     fs::create_dir_all(elf_path.parent().context("elf dir")?)?;
     fs::copy(&built, &elf_path).with_context(|| format!("copying {}", built.display()))?;
@@ -278,14 +379,21 @@ fn measure_one(
         .torques
         .iter()
         .zip(host)
-        .flat_map(|(a, b)| [ulp_distance(a[0], b[0]), ulp_distance(a[1], b[1])])
+        .flat_map(|(a, b)| {
+            let width = if a.len() == b.len() { 0 } else { u64::MAX };
+            a.iter()
+                .zip(b)
+                .map(|(x, y)| ulp_distance(*x, *y))
+                .chain([width])
+                .collect::<Vec<_>>()
+        })
         .max()
         .unwrap_or(0);
     progress(
         start,
         &format!(
             "{} on {}: ran {} states, max {} ulp from the host; tracing {traced}",
-            law.name(),
+            name,
             t.key,
             host.len(),
             max_ulp
@@ -310,7 +418,7 @@ fn measure_one(
     if !m.unclassified.is_empty() {
         eprintln!(
             "note: {} on {}: mnemonics outside the timing table (1 cycle each): {:?}",
-            law.name(),
+            name,
             t.key,
             m.unclassified
         );
@@ -334,7 +442,7 @@ fn measure_one(
         rodata_bytes: s.rodata,
         states_table_bytes: elf
             .objects
-            .get("fuzzymap_firmware::states::SAMPLES")
+            .get(job.samples)
             .copied()
             .map_or(0, u64::from),
         data_bytes: s.data,

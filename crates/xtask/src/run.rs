@@ -8,15 +8,14 @@ use std::thread;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
-use fuzzymap_arm::Vec2;
 
 use crate::target::Target;
 
 /// What the firmware printed.
 #[derive(Debug, Clone)]
 pub struct Output {
-    /// Torque per state, in the firmware's order, N m.
-    pub torques: Vec<Vec2<f32>>,
+    /// Torque per state (one value per joint), in the firmware's order, N m.
+    pub torques: Vec<Vec<f32>>,
     /// Stack high-water mark, bytes.
     pub stack_bytes: u64,
 }
@@ -75,7 +74,7 @@ fn hex_f32(s: Option<&str>) -> Option<f32> {
     u32::from_str_radix(s?, 16).ok().map(f32::from_bits)
 }
 
-/// Parses `tau K HEX HEX`, `stack N` and `done` lines.
+/// Parses `tau K HEX …` (one HEX per joint, every line as many), `stack N` and `done` lines.
 pub fn parse(text: &str) -> Result<Output> {
     let mut torques = Vec::new();
     let mut stack = None;
@@ -90,9 +89,14 @@ pub fn parse(text: &str) -> Result<Output> {
                 if k != torques.len() {
                     bail!("line {}: torque {k} out of order", n + 1);
                 }
-                match (hex_f32(it.next()), hex_f32(it.next())) {
-                    (Some(a), Some(b)) => torques.push([a, b]),
-                    _ => bail!("line {}: `{line}`: expected `tau K HEX HEX`", n + 1),
+                let tau: Option<Vec<f32>> = it.map(|h| hex_f32(Some(h))).collect();
+                match tau {
+                    Some(tau)
+                        if !tau.is_empty() && torques.first().map_or(true, |f: &Vec<f32>| f.len() == tau.len()) =>
+                    {
+                        torques.push(tau)
+                    }
+                    _ => bail!("line {}: `{line}`: expected `tau K HEX …` (as many HEX as the first line)", n + 1),
                 }
             }
             Some("stack") => {
@@ -135,8 +139,11 @@ mod tests {
     #[test]
     fn output_parses() {
         let o = parse("firmware pd\ntau 0 3f800000 c0000000\nstack 440\ndone\n").unwrap();
-        assert_eq!(o.torques, vec![[1.0, -2.0]]);
+        assert_eq!(o.torques, vec![vec![1.0, -2.0]]);
         assert_eq!(o.stack_bytes, 440);
+        let o = parse("tau 0 3f800000 c0000000 00000000\nstack 8\ndone\n").unwrap();
+        assert_eq!(o.torques, vec![vec![1.0, -2.0, 0.0]]);
+        assert!(parse("tau 0 3f800000 c0000000\ntau 1 3f800000\nstack 8\ndone\n").is_err());
         assert!(parse("tau 0 3f800000 c0000000\n").is_err());
         assert!(parse("error: panic\ndone\n").is_err());
     }

@@ -15,6 +15,32 @@ pub struct EmbeddedReport {
     /// How the numbers were made.
     #[serde(default)]
     pub method: Method,
+    /// The n-joint laws (issue 14 item 6), per URDF experiment (`planar3`, `ur5_position`,
+    /// `so100_position`); absent in files from before them.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub nd: BTreeMap<String, NdExperimentReport>,
+}
+
+/// The n-joint laws of one URDF experiment on the cores.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct NdExperimentReport {
+    /// The experiment file, relative to the repository.
+    pub experiment: String,
+    /// Joints N (= task coordinates).
+    pub joints: usize,
+    /// Whether gravity does work: PD+MBT and the full law add the exact g(q), PD+FMT a
+    /// mapped ĝ(q).
+    pub gravity: bool,
+    /// PD+FMT's baked maps, in words.
+    pub maps: String,
+    /// States each firmware runs (and the host compares bit for bit).
+    pub states: usize,
+    /// Of those, the first states traced instruction by instruction.
+    pub states_traced: usize,
+    /// Where the states come from.
+    pub states_source: String,
+    /// Per core (`cortex-m4f`, `cortex-m0`), per law (`pd`, `mbt`, `fmt`, `full`).
+    pub targets: BTreeMap<String, BTreeMap<String, ControllerReport>>,
 }
 
 /// How the numbers were made.

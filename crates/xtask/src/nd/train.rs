@@ -1,0 +1,93 @@
+//! PD+FMT's n-joint maps trained as `fuzzymap reproduce --experiment FILE` trains them
+//! (`crates/cli/src/commands/reproduce/nd_fmt.rs`): over the joint box around the path's joint
+//! states (inverse kinematics every 0.05 s), structured by the rotation about the base's
+//! vertical axis when the arm has one, plain otherwise; the experiment's `[mapping]` settings.
+
+use anyhow::{Context, Result};
+use fuzzymap_experiment::chain::{ChainExperiment, ChainMapSettings};
+use fuzzymap_manipulator::TaskChain;
+use fuzzymap_mapping::nd::{
+    train_nd_maps, JointBox, MapInput, NdBudget, NdMapConfig, NdMapSet, NdModel,
+};
+use fuzzymap_mapping::{MfType, OutputType};
+use fuzzymap_sim::TaskTrajectory;
+
+/// The spacing of the path's joint states (reproduce's `FMT_PATH_STEP_S`), s.
+const PATH_STEP_S: f64 = 0.05;
+
+/// Reproduce's map configuration (`nd_fmt.rs::config`).
+fn config(
+    n: usize,
+    set: &ChainMapSettings,
+    structured: bool,
+    gravity: bool,
+    domain: JointBox,
+) -> NdMapConfig {
+    let first = usize::from(structured);
+    NdMapConfig {
+        inputs: (first..n).map(MapInput::Joint).collect(),
+        mfs: vec![set.mfs_per_input; n - first],
+        mf_type: MfType::Trimf,
+        output_type: if set.linear_outputs {
+            OutputType::Linear
+        } else {
+            OutputType::Constant
+        },
+        epochs: set.epochs,
+        step_size: 0.01,
+        structured,
+        gravity,
+        prune: true,
+        domain,
+        budget: NdBudget::default(),
+    }
+}
+
+/// The joint states along the path every [`PATH_STEP_S`], by inverse kinematics from `q0`.
+fn path_states<const N: usize>(
+    model: &TaskChain<f64, N, N>,
+    trajectory: &(dyn TaskTrajectory<N> + Send + Sync),
+    q0: &[f64; N],
+    duration: f64,
+) -> Result<Vec<Vec<f64>>> {
+    let steps = (duration / PATH_STEP_S).round() as usize;
+    let mut q = *q0;
+    let mut out = Vec::with_capacity(steps + 1);
+    for k in 0..=steps {
+        let t = (k as f64 * PATH_STEP_S).min(duration);
+        q = fuzzymap_sim::inverse_kinematics(model, &trajectory.point(t).p, &q, t)?;
+        out.push(q.to_vec());
+    }
+    Ok(out)
+}
+
+/// The trained maps of `exp` (structured first, plain when the structure does not apply) and
+/// whether they are structured.
+pub fn train<const N: usize>(
+    exp: &ChainExperiment,
+    model: &TaskChain<f64, N, N>,
+    trajectory: &(dyn TaskTrajectory<N> + Send + Sync),
+    q0: &[f64; N],
+    gravity: bool,
+) -> Result<(NdMapSet, bool)>
+where
+    TaskChain<f64, N, N>: NdModel,
+{
+    let set = &exp.mapping;
+    let states = path_states(model, trajectory, q0, exp.sim.duration_s)?;
+    let domain = JointBox::covering(&states, set.box_margin_rad, &[set.points_per_joint; N])?;
+    match train_nd_maps(
+        model,
+        &config(N, set, true, gravity, domain.clone()),
+        &states,
+        &(),
+    ) {
+        Ok(t) => Ok((t.maps, true)),
+        Err(_) => Ok((
+            train_nd_maps(model, &config(N, set, false, gravity, domain), &states, &())
+                .with_context(|| format!("training PD+FMT's maps of {}", exp.source))?
+                .maps,
+            false,
+        )),
+    }
+}

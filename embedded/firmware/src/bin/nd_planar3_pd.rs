@@ -1,0 +1,14 @@
+//! Firmware `nd_planar3_pd`: PD on the 3-joint arm of `experiments/planar3.toml`, f32.
+
+#![no_std]
+#![no_main]
+
+use cortex_m_rt::entry;
+use fuzzymap_firmware::nd::{run_nd, planar3 as arm};
+
+fuzzymap_firmware::firmware_support!();
+
+#[entry]
+fn main() -> ! {
+    run_nd("nd_planar3_pd", &arm::SAMPLES, arm::pd())
+}

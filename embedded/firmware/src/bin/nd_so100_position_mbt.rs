@@ -1,0 +1,14 @@
+//! Firmware `nd_so100_position_mbt`: PD+MBT (Eq. 10; the exact g(q) where gravity acts) on the 3-joint arm of `experiments/so100-position.toml`, f32.
+
+#![no_std]
+#![no_main]
+
+use cortex_m_rt::entry;
+use fuzzymap_firmware::nd::{run_nd, so100_position as arm};
+
+fuzzymap_firmware::firmware_support!();
+
+#[entry]
+fn main() -> ! {
+    run_nd("nd_so100_position_mbt", &arm::SAMPLES, arm::mbt())
+}

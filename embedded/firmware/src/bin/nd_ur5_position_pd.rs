@@ -1,0 +1,14 @@
+//! Firmware `nd_ur5_position_pd`: PD on the 3-joint arm of `experiments/ur5-position.toml`, f32.
+
+#![no_std]
+#![no_main]
+
+use cortex_m_rt::entry;
+use fuzzymap_firmware::nd::{run_nd, ur5_position as arm};
+
+fuzzymap_firmware::firmware_support!();
+
+#[entry]
+fn main() -> ! {
+    run_nd("nd_ur5_position_pd", &arm::SAMPLES, arm::pd())
+}
