@@ -16,19 +16,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 const GEN_VAR: &str = "FUZZYMAP_EMBEDDED_GEN";
-const GENERATED: [&str; 11] = [
-    "states.rs",
-    "maps.rs",
-    "chain_planar3.rs",
-    "nd_planar3.rs",
-    "nd_maps_planar3.rs",
-    "chain_ur5_position.rs",
-    "nd_ur5_position.rs",
-    "nd_maps_ur5_position.rs",
-    "chain_so100_position.rs",
-    "nd_so100_position.rs",
-    "nd_maps_so100_position.rs",
-];
+const GENERATED: [&str; 2] = ["states.rs", "maps.rs"];
 
 fn main() -> ExitCode {
     match run() {

@@ -58,7 +58,7 @@ struct Job<'a> {
     target: Target,
     bin: String,
     host: &'a [Vec<f32>],
-    samples: &'static str,
+    samples: String,
     traced: usize,
 }
 
@@ -154,7 +154,7 @@ pub fn run(args: &Args) -> Result<bool> {
                 target: t,
                 bin: law.name().to_string(),
                 host: &host[&law],
-                samples: "fuzzymap_firmware::states::SAMPLES",
+                samples: "fuzzymap_firmware::states::SAMPLES".into(),
                 traced: args.traced,
             });
         }
@@ -164,7 +164,7 @@ pub fn run(args: &Args) -> Result<bool> {
                     target: t,
                     bin: law.bin(e.key),
                     host: torques,
-                    samples: samples_symbol(e.key),
+                    samples: samples_symbol(&law.bin(e.key)),
                     traced: args.nd_traced,
                 });
             }
@@ -264,6 +264,10 @@ pub fn run(args: &Args) -> Result<bool> {
     write_atomic(&out.join("embedded.json"), &json)?;
     let md = markdown::render(&report);
     write_atomic(&out.join("embedded.md"), &md)?;
+    write_atomic(
+        &out.join("embedded-per-arm.md"),
+        &crate::markdown_nd::per_arm(&report),
+    )?;
     println!("{md}");
     if let (Some(readme), Some(section)) = (&args.readme, &args.section) {
         let text =
@@ -325,13 +329,10 @@ fn build(gen: &Path) -> Result<()> {
     Ok(())
 }
 
-/// The symbol of the states table of n-joint experiment `key`.
-fn samples_symbol(key: &str) -> &'static str {
-    match key {
-        "planar3" => "fuzzymap_firmware::nd::planar3::SAMPLES",
-        "ur5_position" => "fuzzymap_firmware::nd::ur5_position::SAMPLES",
-        _ => "fuzzymap_firmware::nd::so100_position::SAMPLES",
-    }
+/// The symbol of the states table of an n-joint firmware (`nd_experiment!(arm, …)` in its
+/// binary).
+fn samples_symbol(bin: &str) -> String {
+    format!("{bin}::arm::SAMPLES")
 }
 
 /// False (and a message) when a firmware's torques differ from the host's or it links an
@@ -418,9 +419,7 @@ fn measure_one(job: &Job<'_>, out: &Path, start: Instant) -> Result<ControllerRe
     if !m.unclassified.is_empty() {
         eprintln!(
             "note: {} on {}: mnemonics outside the timing table (1 cycle each): {:?}",
-            name,
-            t.key,
-            m.unclassified
+            name, t.key, m.unclassified
         );
     }
     let s = elf.sections;
@@ -440,11 +439,7 @@ fn measure_one(job: &Job<'_>, out: &Path, start: Instant) -> Result<ControllerRe
         cycles_per_step_mean: mean(&|s| s.cycles),
         text_bytes: s.text,
         rodata_bytes: s.rodata,
-        states_table_bytes: elf
-            .objects
-            .get(job.samples)
-            .copied()
-            .map_or(0, u64::from),
+        states_table_bytes: elf.objects.get(&job.samples).copied().map_or(0, u64::from),
         data_bytes: s.data,
         bss_bytes: s.bss,
         flash_bytes: s.text + s.rodata + s.data,

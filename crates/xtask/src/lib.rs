@@ -9,6 +9,7 @@ pub mod law;
 pub mod lockfile;
 pub mod maps;
 pub mod markdown;
+pub mod markdown_nd;
 pub mod nd;
 pub mod run;
 pub mod schema;

@@ -82,6 +82,7 @@ pub fn render(r: &EmbeddedReport) -> String {
         s.push_str(&verdict(key, t));
     }
     s.push_str(&goals(r));
+    s.push_str(&crate::markdown_nd::render_nd(r));
     s
 }
 

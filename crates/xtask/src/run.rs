@@ -92,11 +92,17 @@ pub fn parse(text: &str) -> Result<Output> {
                 let tau: Option<Vec<f32>> = it.map(|h| hex_f32(Some(h))).collect();
                 match tau {
                     Some(tau)
-                        if !tau.is_empty() && torques.first().map_or(true, |f: &Vec<f32>| f.len() == tau.len()) =>
+                        if !tau.is_empty()
+                            && torques
+                                .first()
+                                .map_or(true, |f: &Vec<f32>| f.len() == tau.len()) =>
                     {
                         torques.push(tau)
                     }
-                    _ => bail!("line {}: `{line}`: expected `tau K HEX …` (as many HEX as the first line)", n + 1),
+                    _ => bail!(
+                        "line {}: `{line}`: expected `tau K HEX …` (as many HEX as the first line)",
+                        n + 1
+                    ),
                 }
             }
             Some("stack") => {

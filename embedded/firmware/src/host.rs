@@ -44,24 +44,6 @@ pub fn torque(k: usize, tau: Vec2<f32>) {
     line(&[b"tau ", decimal(k, &mut buf), b" ", &a, b" ", &b]);
 }
 
-/// `tau K HEX1 … HEXN`: the torque of state K as the bits of its N f32, N m (N ≤ 8).
-pub fn torque_n(k: usize, tau: &[f32]) {
-    let mut buf = [0u8; 10];
-    let mut hexes = [[0u8; 8]; 8];
-    let n = tau.len().min(hexes.len());
-    for (h, t) in hexes.iter_mut().zip(tau) {
-        *h = hex(t.to_bits());
-    }
-    let mut parts: [&[u8]; 18] = [b""; 18];
-    parts[0] = b"tau ";
-    parts[1] = decimal(k, &mut buf);
-    for (i, h) in hexes[..n].iter().enumerate() {
-        parts[2 + 2 * i] = b" ";
-        parts[3 + 2 * i] = h;
-    }
-    line(&parts[..2 + 2 * n]);
-}
-
 /// `stack BYTES`: the stack high-water mark.
 pub fn stack_report(bytes: usize) {
     let mut buf = [0u8; 10];

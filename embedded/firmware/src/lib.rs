@@ -19,7 +19,6 @@
 #![no_std]
 
 pub mod host;
-pub mod nd;
 pub mod stack;
 
 /// The generated states, gains and arm parameters (`$FUZZYMAP_EMBEDDED_GEN/states.rs`).

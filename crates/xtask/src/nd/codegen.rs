@@ -19,7 +19,12 @@ pub fn f64_bits(v: f64) -> String {
 }
 
 fn vec3(v: &[f32; 3]) -> String {
-    format!("[{}, {}, {}]", f32_bits(v[0]), f32_bits(v[1]), f32_bits(v[2]))
+    format!(
+        "[{}, {}, {}]",
+        f32_bits(v[0]),
+        f32_bits(v[1]),
+        f32_bits(v[2])
+    )
 }
 
 fn mat3(m: &[[f32; 3]; 3]) -> String {

@@ -107,7 +107,11 @@ impl Baked {
     pub fn to_rust(&self, maps: &NdMapSet, source: &str) -> Result<String> {
         let names: Vec<String> = (0..self.setups.len()).map(|k| format!("m{k}")).collect();
         // The element's name in the generated statics (`kt_12` → static `KT_12_F32`).
-        let elements: Vec<String> = maps.elements.iter().map(|e| e.element.to_string()).collect();
+        let elements: Vec<String> = maps
+            .elements
+            .iter()
+            .map(|e| e.element.to_string())
+            .collect();
         let mut setups: Vec<SetupMaps<'_>> = names
             .iter()
             .map(|n| SetupMaps {
@@ -257,10 +261,7 @@ impl HostLaws {
             (NdLaw::Pd, _) => run(nd::Pd::new(arm, self.pd)?, samples),
             (NdLaw::Mbt, true) => run(nd::PdMbt::with_exact_gravity(arm, self.mbt)?, samples),
             (NdLaw::Mbt, false) => run(nd::PdMbt::new(arm, self.mbt)?, samples),
-            (NdLaw::Full, true) => run(
-                nd::FullModel::with_exact_gravity(arm, self.full)?,
-                samples,
-            ),
+            (NdLaw::Full, true) => run(nd::FullModel::with_exact_gravity(arm, self.full)?, samples),
             (NdLaw::Full, false) => run(nd::FullModel::new(arm, self.full)?, samples),
             (NdLaw::Fmt, true) => run(
                 nd::PdFmt::with_gravity(

@@ -185,7 +185,11 @@ pub fn prepare(
     gen: &Path,
 ) -> Result<NdExperiment> {
     let exp = load_chain(&root.join(file))?;
-    anyhow::ensure!(exp.joints() == N, "{file}: {} joints, expected {N}", exp.joints());
+    anyhow::ensure!(
+        exp.joints() == N,
+        "{file}: {} joints, expected {N}",
+        exp.joints()
+    );
     let model = exp.model::<N>()?;
     let trajectory = exp.trajectory.build::<N>()?;
     let guess: [f64; N] = exp
@@ -287,7 +291,10 @@ fn to_rust(laws: &HostLaws, samples: &[NdSample], slots: &str) -> String {
     s.push_str("];\n");
     s.push_str(slots);
     let (mbt, full) = if laws.gravity {
-        ("nd::PdMbt::with_exact_gravity", "nd::FullModel::with_exact_gravity")
+        (
+            "nd::PdMbt::with_exact_gravity",
+            "nd::FullModel::with_exact_gravity",
+        )
     } else {
         ("nd::PdMbt::new", "nd::FullModel::new")
     };

@@ -4,7 +4,14 @@
 #![no_main]
 
 use cortex_m_rt::entry;
-use fuzzymap_firmware::nd::{run_nd, planar3 as arm};
+use fuzzymap_firmware_nd::run_nd;
+
+fuzzymap_firmware_nd::nd_experiment!(
+    arm,
+    "chain_planar3.rs",
+    "nd_planar3.rs",
+    "nd_maps_planar3.rs"
+);
 
 fuzzymap_firmware::firmware_support!();
 

@@ -4,7 +4,14 @@
 #![no_main]
 
 use cortex_m_rt::entry;
-use fuzzymap_firmware::nd::{run_nd, ur5_position as arm};
+use fuzzymap_firmware_nd::run_nd;
+
+fuzzymap_firmware_nd::nd_experiment!(
+    arm,
+    "chain_ur5_position.rs",
+    "nd_ur5_position.rs",
+    "nd_maps_ur5_position.rs"
+);
 
 fuzzymap_firmware::firmware_support!();
 

@@ -1,11 +1,14 @@
-//! The n-joint laws (issue 14 item 6): one module per URDF experiment with its chain
-//! (`$FUZZYMAP_EMBEDDED_GEN/chain_<exp>.rs`: `Chain::new` from literal f32 bits), its states,
-//! gains, baked maps and law constructors (`nd_<exp>.rs`, `nd_maps_<exp>.rs`), and the harness
-//! [`run_nd`] that runs one of those laws like [`crate::run`] runs a SCARA law.
+//! The n-joint firmware (issue 14 item 6): [`nd_experiment!`](crate::nd_experiment) makes the
+//! module of one URDF experiment with its chain (`$FUZZYMAP_EMBEDDED_GEN/chain_<exp>.rs`:
+//! `Chain::new` from literal f32 bits), its states, gains, baked maps and law constructors
+//! (`nd_<exp>.rs`, `nd_maps_<exp>.rs`); [`run_nd`] runs one of those laws like
+//! `fuzzymap_firmware::run` runs a SCARA law, with that crate's markers, output and stack paint.
+
+#![no_std]
 
 use fuzzymap_control::{Controller, JointState, TaskReference};
 
-use crate::{fuzzymap_step_begin, fuzzymap_step_end, host, stack};
+use fuzzymap_firmware::{fuzzymap_step_begin, fuzzymap_step_end, host, stack};
 
 /// One n-joint controller input: sample time t, s, the measured joint state and the reference.
 #[derive(Debug, Clone, Copy)]
@@ -18,17 +21,24 @@ pub struct NdSample<const N: usize> {
     pub reference: TaskReference<f32, N>,
 }
 
-macro_rules! experiment {
+/// The module `$name` of one URDF experiment, from the generated `chain_$name.rs`,
+/// `nd_$name.rs` and `nd_maps_$name.rs` (file names given as literals). Expanded in each n-joint
+/// firmware binary, so that the library (which every SCARA firmware links) holds no n-joint code.
+#[macro_export]
+macro_rules! nd_experiment {
     ($name:ident, $chain:literal, $laws:literal, $maps:literal) => {
         #[allow(missing_docs, clippy::approx_constant, clippy::excessive_precision)]
         pub mod $name {
+            #[allow(unused_imports)]
             use fuzzymap_control::nd::{
                 self, MappedGravity, NdFmtMaps, NdGravityMap, NdInput, NdRotation, NdSlot,
             };
+            #[allow(unused_imports)]
             use fuzzymap_control::{Controller, Gains, JointState, TaskReference};
+            #[allow(unused_imports)]
             use fuzzymap_fis::BakedMap;
 
-            use super::NdSample;
+            use $crate::NdSample;
 
             /// The arm, from generated literals.
             pub mod chain {
@@ -43,24 +53,46 @@ macro_rules! experiment {
     };
 }
 
-experiment!(
-    planar3,
-    "chain_planar3.rs",
-    "nd_planar3.rs",
-    "nd_maps_planar3.rs"
-);
-experiment!(
-    ur5_position,
-    "chain_ur5_position.rs",
-    "nd_ur5_position.rs",
-    "nd_maps_ur5_position.rs"
-);
-experiment!(
-    so100_position,
-    "chain_so100_position.rs",
-    "nd_so100_position.rs",
-    "nd_maps_so100_position.rs"
-);
+/// `u` in decimal, into `buf`; returns the digits.
+fn decimal(mut u: usize, buf: &mut [u8; 10]) -> &[u8] {
+    let mut i = buf.len();
+    loop {
+        i -= 1;
+        buf[i] = b'0' + (u % 10) as u8;
+        u /= 10;
+        if u == 0 || i == 0 {
+            return &buf[i..];
+        }
+    }
+}
+
+/// `bits` as 8 lower-case hex digits.
+fn hex(bits: u32) -> [u8; 8] {
+    let mut out = [0u8; 8];
+    for (i, o) in out.iter_mut().enumerate() {
+        let nibble = (bits >> (28 - 4 * i)) & 0xf;
+        *o = b"0123456789abcdef"[nibble as usize];
+    }
+    out
+}
+
+/// `tau K HEX1 … HEXN`: the torque of state K as the bits of its N f32 (N ≤ 8), N m.
+fn torque<const N: usize>(k: usize, tau: &[f32; N]) {
+    let mut buf = [0u8; 10];
+    let mut hexes = [[0u8; 8]; 8];
+    let n = N.min(hexes.len());
+    for (h, t) in hexes.iter_mut().zip(tau) {
+        *h = hex(t.to_bits());
+    }
+    let mut parts: [&[u8]; 18] = [b""; 18];
+    parts[0] = b"tau ";
+    parts[1] = decimal(k, &mut buf);
+    for (i, h) in hexes[..n].iter().enumerate() {
+        parts[2 + 2 * i] = b" ";
+        parts[3 + 2 * i] = h;
+    }
+    host::line(&parts[..2 + 2 * n]);
+}
 
 /// One controller step: what the window between the markers measures.
 #[inline(never)]
@@ -89,7 +121,7 @@ pub fn run_nd<C: Controller<f32, N, N>, const N: usize>(
         let tau = step(&mut controller, sample);
         fuzzymap_step_end();
         match tau {
-            Ok(tau) => host::torque_n(k, &tau),
+            Ok(tau) => torque(k, &tau),
             Err(_) => host::fail(b"controller error"),
         }
     }
