@@ -414,6 +414,15 @@ fn measure_one(job: &Job<'_>, out: &Path, start: Instant) -> Result<ControllerRe
             })
             .collect()
     };
+    let f64_routines = m
+        .by_function
+        .iter()
+        .filter(|(name, _)| crate::schema::is_f64_routine(name))
+        .map(|(name, &c)| FunctionShare {
+            name: name.clone(),
+            instructions_per_step: c as f64 / n,
+        })
+        .collect();
     let mut top: Vec<_> = m.by_function.iter().collect();
     top.sort_by(|a, b| b.1.cmp(a.1));
     if !m.unclassified.is_empty() {
@@ -460,5 +469,6 @@ fn measure_one(job: &Job<'_>, out: &Path, start: Instant) -> Result<ControllerRe
                 instructions_per_step: c as f64 / n,
             })
             .collect(),
+        f64_routines,
     })
 }

@@ -38,13 +38,17 @@ fn row(s: &mut String, label: &str, c: &ControllerReport, mbt: Option<&Controlle
     let cat = |k: &str| c.cycles_by_category.get(k).copied().unwrap_or(0.0);
     let _ = writeln!(
         s,
-        "| {label} | {:.0} | {} | {:.0} | {} | {ratio} | {:.0} / {:.0} | {} | {} | {} | {} | {} | {} | {} |",
+        "| {label} | {:.0} | {} | {:.0} | {} | {ratio} | {:.0} / {:.0} | {:.0} | {} | {} | {} | {} | {} | {} | {} |",
         c.instructions_per_step_mean,
         c.instructions_per_step,
         c.cycles_per_step_mean,
         c.cycles_per_step,
         cat("maps"),
         c.cycles_per_step_mean - cat("maps"),
+        c.f64_routines
+            .iter()
+            .map(|f| f.instructions_per_step)
+            .sum::<f64>(),
         kib(c.text_bytes),
         kib(c.rodata_bytes),
         c.flash_bytes,
@@ -81,8 +85,8 @@ fn experiment(s: &mut String, key: &str, e: &NdExperimentReport) {
         let _ = writeln!(
             s,
             "{name}:\n\n\
-             | controller | instr/step mean | instr max | cycles/step mean | cycles max | × PD+MBT | cycles maps / rest | text KiB | rodata KiB | flash B | RAM B | stack B | heap B | max ulp vs host |\n\
-             |---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|"
+             | controller | instr/step mean | instr max | cycles/step mean | cycles max | × PD+MBT | cycles maps / rest | f64 instr/step | text KiB | rodata KiB | flash B | RAM B | stack B | heap B | max ulp vs host |\n\
+             |---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"
         );
         let mbt = laws.get("mbt");
         for (law, label) in ND_ORDER {
@@ -199,9 +203,9 @@ fn verdict(ratios: &[(usize, [Option<f64>; 2])]) -> String {
         let hi = three.iter().copied().fold(0.0, f64::max);
         let cheaper = three.iter().filter(|&&v| v < 1.0).count();
         let on_three = match cheaper {
-            0 => format!("not cheaper on any of the {} 3-joint arms", three.len()),
-            n if n == three.len() => format!("cheaper on all {n} 3-joint arms"),
-            n => format!("cheaper on {n} of the {} 3-joint arms", three.len()),
+            0 => format!("not cheaper on any of the {} three-joint arms", three.len()),
+            n if n == three.len() => format!("cheaper on all {n} three-joint arms"),
+            n => format!("cheaper on {n} of the {} three-joint arms", three.len()),
         };
         let _ = writeln!(
             s,
@@ -218,4 +222,35 @@ fn verdict(ratios: &[(usize, [Option<f64>; 2])]) -> String {
         );
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_verdict_follows_the_ratios() {
+        let r = [
+            (2, [Some(4.93), Some(2.02)]),
+            (3, [Some(2.15), Some(1.22)]),
+            (3, [Some(1.88), Some(0.86)]),
+        ];
+        let v = verdict(&r);
+        let m4 = v.lines().next().unwrap();
+        assert!(
+            m4.contains("Cortex-M4F") && m4.contains("not cheaper on any of the 2 three-joint"),
+            "{m4}"
+        );
+        assert!(m4.contains("falls (4.93× → 1.88–2.15×)"), "{m4}");
+        let m0 = v.lines().nth(1).unwrap();
+        assert!(
+            m0.contains("cheaper on 1 of the 2 three-joint arms (0.86–1.22×)"),
+            "{m0}"
+        );
+        let rising = verdict(&[(2, [Some(0.5), None]), (3, [Some(0.9), None])]);
+        assert!(
+            rising.contains("is cheaper than PD+MBT on the 2-joint") && rising.contains("rises")
+        );
+        assert_eq!(rising.lines().count(), 1, "no M0 line without M0 data");
+    }
 }

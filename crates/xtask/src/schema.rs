@@ -134,6 +134,24 @@ pub struct ControllerReport {
     /// The functions with the most executed instructions (own instructions, mean per step).
     #[serde(default)]
     pub top_functions: Vec<FunctionShare>,
+    /// Software-double routines executed in the step (`__aeabi_d*`, `__adddf3`, the f64
+    /// instances of compiler_builtins' float code, …): own instructions, mean per step; absent
+    /// when none ran.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub f64_routines: Vec<FunctionShare>,
+}
+
+/// True for a software-double routine (names as `check-no-f64.sh` matches them, demangled).
+pub fn is_f64_routine(name: &str) -> bool {
+    let last = name.rsplit("::").next().unwrap_or(name);
+    let aeabi = last.strip_prefix("__aeabi_");
+    aeabi.is_some_and(|a| a.starts_with('d') || a.ends_with("2d"))
+        || [
+            "df2", "df3", "sidf", "disf", "dfsi", "dfdi", "dfsf2", "sfdf2",
+        ]
+        .iter()
+        .any(|s| last.starts_with("__") && last.ends_with(s))
+        || (name.starts_with("compiler_builtins::") && name.contains("<f64>"))
 }
 
 /// A function's own executed instructions, mean per step.
@@ -209,8 +227,30 @@ mod tests {
     #[test]
     fn what_the_xtask_writes_the_cli_reads() {
         let fixture = include_str!("../../experiment/tests/data/embedded.json");
-        let r: EmbeddedReport = serde_json::from_str(fixture).unwrap();
+        let mut r: EmbeddedReport = serde_json::from_str(fixture).unwrap();
+        // With the n-joint rows too: the reader shows the SCARA rows and ignores them.
+        let scara = r.targets["cortex-m4f"].controllers["mbt"].clone();
+        r.nd.insert(
+            "planar3".into(),
+            NdExperimentReport {
+                experiment: "experiments/planar3.toml".into(),
+                joints: 3,
+                gravity: false,
+                maps: "test".into(),
+                states: 1,
+                states_traced: 1,
+                states_source: "test".into(),
+                targets: [(
+                    "cortex-m4f".to_string(),
+                    [("mbt".to_string(), scara)].into_iter().collect(),
+                )]
+                .into_iter()
+                .collect(),
+            },
+        );
         let written = serde_json::to_value(&r).unwrap();
+        let back: EmbeddedReport = serde_json::from_value(written.clone()).unwrap();
+        assert_eq!(back, r, "the n-joint rows round-trip");
         let path = Path::new("embedded.json");
         let read =
             fuzzymap_experiment::bench::embedded::EmbeddedFile::from_value(path, &written).unwrap();
@@ -227,6 +267,27 @@ mod tests {
                 assert_eq!(row.max_ulp_vs_host, c.max_ulp_vs_host);
                 assert!((row.cycles_mean - c.cycles_per_step_mean).abs() < 1e-9);
             }
+        }
+    }
+
+    #[test]
+    fn f64_routines_are_told_from_f32_ones() {
+        for f64 in [
+            "__aeabi_dadd",
+            "__aeabi_f2d",
+            "compiler_builtins::float::add::__adddf3",
+            "compiler_builtins::float::add::add::<f64>",
+            "__extendsfdf2",
+        ] {
+            assert!(is_f64_routine(f64), "{f64}");
+        }
+        for f32 in [
+            "__aeabi_fadd",
+            "compiler_builtins::float::add::add::<f32>",
+            "__addsf3",
+            "fuzzymap_control::nd::fmt::torque",
+        ] {
+            assert!(!is_f64_routine(f32), "{f32}");
         }
     }
 
