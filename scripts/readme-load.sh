@@ -11,11 +11,22 @@
 #   scripts/readme-load.sh [EMBEDDED_JSON] [README]
 #
 # Defaults: target/embedded/embedded.json, README.md. The section between the lines
-# `<!-- load: measured -->` and `<!-- end: load -->` is replaced; nothing else is touched.
+# `<!-- load: measured -->` and `<!-- end: load -->` is replaced, and the section between
+# `<!-- section: per-arm-cores -->` and `<!-- end: per-arm-cores -->` ("The paper's question
+# per arm": mean cycles per step of PD, PD+MBT, PD+FMT and the full law per arm on both cores,
+# and the verdict) with embedded-per-arm.md beside EMBEDDED_JSON, which the xtask writes from
+# the same measurement; nothing else is touched.
+#
+#   scripts/readme-load.sh --per-arm [EMBEDDED_JSON] [README]
+#
+# rewrites only the per-arm cores section (no x86 timing run).
 set -euo pipefail
+per_arm_only=false
+if [ "${1:-}" = "--per-arm" ]; then per_arm_only=true; shift; fi
 json=${1:-target/embedded/embedded.json}
 readme=${2:-README.md}
 [ -f "$json" ] || { echo "error: $json not found (run: cargo run -p xtask -- embedded --out target/embedded)" >&2; exit 2; }
+if ! $per_arm_only; then
 grep -q '^<!-- load: measured -->$' "$readme" && grep -q '^<!-- end: load -->$' "$readme" ||
   { echo "error: $readme has no <!-- load: measured --> ... <!-- end: load --> section" >&2; exit 2; }
 out=$(mktemp)
@@ -49,3 +60,14 @@ awk -v sec="$section" '
   !skip { print }' "$readme" >"$readme.tmp"
 mv "$readme.tmp" "$readme"
 echo "rewrote the load section of $readme from $json"
+fi
+per_arm="$(dirname "$json")/embedded-per-arm.md"
+[ -f "$per_arm" ] || { echo "error: $per_arm not found (written by the same xtask run)" >&2; exit 2; }
+grep -q '^<!-- section: per-arm-cores -->$' "$readme" && grep -q '^<!-- end: per-arm-cores -->$' "$readme" ||
+  { echo "error: $readme has no <!-- section: per-arm-cores --> ... <!-- end: per-arm-cores --> section" >&2; exit 2; }
+awk -v sec="$per_arm" '
+  /^<!-- section: per-arm-cores -->$/ { print; while ((getline l < sec) > 0) print l; skip=1; next }
+  /^<!-- end: per-arm-cores -->$/ { skip=0; print; next }
+  !skip { print }' "$readme" >"$readme.tmp"
+mv "$readme.tmp" "$readme"
+echo "rewrote the per-arm cores section of $readme from $per_arm"

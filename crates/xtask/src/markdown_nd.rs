@@ -47,8 +47,7 @@ fn row(s: &mut String, label: &str, c: &ControllerReport, mbt: Option<&Controlle
         c.cycles_per_step_mean - cat("maps"),
         c.f64_routines
             .iter()
-            .map(|f| f.instructions_per_step)
-            .sum::<f64>(),
+            .fold(0.0, |a, f| a + f.instructions_per_step),
         kib(c.text_bytes),
         kib(c.rodata_bytes),
         c.flash_bytes,
