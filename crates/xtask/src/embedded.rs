@@ -4,19 +4,16 @@ use std::collections::BTreeMap;
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::sync::Mutex;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 
-use crate::elf::Elf;
 use crate::law::Law;
 use crate::markdown;
-use crate::run::{self, ulp_distance};
-use crate::schema::{ControllerReport, EmbeddedReport, FunctionShare, Method, TargetReport};
+use crate::measure::{run_jobs, samples_symbol, verdict_ok, Job};
+use crate::schema::{ControllerReport, EmbeddedReport, Method, TargetReport};
 use crate::states::StateSet;
 use crate::target::{Target, TARGETS};
-use crate::trace::{self, Category};
 
 /// Options of `xtask embedded`.
 #[derive(Debug, clap::Args)]
@@ -53,26 +50,14 @@ pub struct Args {
     pub nd_traced: usize,
 }
 
-/// One firmware to measure: its binary, the host's torques and the symbol of its states table.
-struct Job<'a> {
-    target: Target,
-    bin: String,
-    host: &'a [Vec<f32>],
-    samples: String,
-    traced: usize,
-}
-
 /// The firmware's cargo profile, as reported.
 const PROFILE: &str =
     "release: opt-level = 3, lto = \"fat\", codegen-units = 1, panic = \"abort\" (embedded/Cargo.toml)";
-/// How many functions `top_functions` lists.
-const TOP: usize = 16;
-
-fn repo_root() -> PathBuf {
+pub(crate) fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-fn progress(start: Instant, what: &str) {
+pub(crate) fn progress(start: Instant, what: &str) {
     eprintln!("[{:6.1} s] {what}", start.elapsed().as_secs_f64());
 }
 
@@ -128,23 +113,19 @@ pub fn run(args: &Args) -> Result<bool> {
         })
         .collect::<Result<_>>()?;
     let nd_stride = (args.nd_states / args.nd_traced).max(1);
-    let mut nd_sets = Vec::new();
-    for e in crate::nd::EXPERIMENTS {
-        progress(
-            start,
-            &format!(
-                "{}: PD+MBT closed loop for the states, PD+FMT's maps trained as reproduce does",
-                e.1
-            ),
-        );
-        nd_sets.push(crate::nd::prepare(
-            &root,
-            e,
-            args.nd_states,
-            nd_stride,
-            &gen,
-        )?);
-    }
+    let nd_sets = crate::nd::EXPERIMENTS
+        .iter()
+        .map(|&e| {
+            progress(
+                start,
+                &format!(
+                    "{}: PD+MBT closed loop for the states, PD+FMT's maps trained as reproduce does",
+                    e.1
+                ),
+            );
+            crate::nd::prepare(&root, e, args.nd_states, nd_stride, &gen)
+        })
+        .collect::<Result<Vec<_>>>()?;
     progress(start, "building the firmware for both targets (release)");
     build(&gen)?;
     let mut jobs: Vec<Job<'_>> = Vec::new();
@@ -170,23 +151,7 @@ pub fn run(args: &Args) -> Result<bool> {
             }
         }
     }
-    let results = Mutex::new(BTreeMap::new());
-    let queue = Mutex::new(jobs.iter());
-    std::thread::scope(|s| {
-        for _ in 0..args.jobs.max(1) {
-            s.spawn(|| {
-                while let Some(job) = queue.lock().ok().and_then(|mut q| q.next()) {
-                    let r = measure_one(job, &out, start);
-                    if let Ok(mut m) = results.lock() {
-                        m.insert((job.target.key, job.bin.clone()), r);
-                    }
-                }
-            });
-        }
-    });
-    let results = results
-        .into_inner()
-        .map_err(|_| anyhow::anyhow!("a worker panicked"))?;
+    let results = run_jobs(&jobs, &out, args.jobs, start)?;
     let mut report = EmbeddedReport {
         targets: BTreeMap::new(),
         method: Method {
@@ -225,25 +190,8 @@ pub fn run(args: &Args) -> Result<bool> {
             }
             targets.insert(t.key.to_string(), laws);
         }
-        report.nd.insert(
-            e.key.to_string(),
-            crate::schema::NdExperimentReport {
-                experiment: e.file.to_string(),
-                joints: crate::nd::N,
-                gravity: e.gravity,
-                maps: e.maps_described.clone(),
-                states: args.nd_states,
-                states_traced: args.nd_traced,
-                states_source: format!(
-                    "{} samples of the experiment's closed loop of PD+MBT (f64, {} g, the \
-                     experiment's plant and rate), evenly spaced in time, rounded to f32; run \
-                     in stride-{nd_stride} order",
-                    args.nd_states,
-                    if e.gravity { "exact" } else { "no" }
-                ),
-                targets,
-            },
-        );
+        let r = e.report(args.nd_states, args.nd_traced, nd_stride, targets);
+        report.nd.insert(e.key.to_string(), r);
     }
     for t in &TARGETS {
         let mut controllers = BTreeMap::new();
@@ -327,148 +275,4 @@ fn build(gen: &Path) -> Result<()> {
         );
     }
     Ok(())
-}
-
-/// The symbol of the states table of an n-joint firmware (`nd_experiment!(arm, …)` in its
-/// binary).
-fn samples_symbol(bin: &str) -> String {
-    format!("{bin}::arm::SAMPLES")
-}
-
-/// False (and a message) when a firmware's torques differ from the host's or it links an
-/// allocation routine.
-fn verdict_ok(r: &ControllerReport, bin: &str, target: &str) -> bool {
-    let mut ok = true;
-    if r.max_ulp_vs_host != 0 {
-        eprintln!(
-            "MISMATCH: {bin} on {target}: torques differ from the host by up to {} ulp",
-            r.max_ulp_vs_host
-        );
-        ok = false;
-    }
-    if r.heap_bytes != 0 || r.alloc_linked {
-        eprintln!(
-            "HEAP: {bin} on {target} links an allocation routine ({} heap bytes)",
-            r.heap_bytes
-        );
-        ok = false;
-    }
-    ok
-}
-
-fn measure_one(job: &Job<'_>, out: &Path, start: Instant) -> Result<ControllerReport> {
-    let (t, name, host, traced) = (&job.target, job.bin.as_str(), job.host, job.traced);
-    let built = repo_root()
-        .join("embedded/target")
-        .join(t.triple)
-        .join("release")
-        .join(name);
-    let rel = format!("elf/{}/{}.elf", t.key, name);
-    let elf_path = out.join(&rel);
-    fs::create_dir_all(elf_path.parent().context("elf dir")?)?;
-    fs::copy(&built, &elf_path).with_context(|| format!("copying {}", built.display()))?;
-    let elf = Elf::read(&elf_path)?;
-    let plain = run::run(t, &elf_path)?;
-    if plain.torques.len() != host.len() {
-        bail!(
-            "the firmware printed {} torques, the host has {}",
-            plain.torques.len(),
-            host.len()
-        );
-    }
-    let max_ulp = plain
-        .torques
-        .iter()
-        .zip(host)
-        .flat_map(|(a, b)| {
-            let width = if a.len() == b.len() { 0 } else { u64::MAX };
-            a.iter()
-                .zip(b)
-                .map(|(x, y)| ulp_distance(*x, *y))
-                .chain([width])
-                .collect::<Vec<_>>()
-        })
-        .max()
-        .unwrap_or(0);
-    progress(
-        start,
-        &format!(
-            "{} on {}: ran {} states, max {} ulp from the host; tracing {traced}",
-            name,
-            t.key,
-            host.len(),
-            max_ulp
-        ),
-    );
-    let m = trace::measure(t, &elf_path, &elf, traced)?;
-    let n = m.steps.len() as f64;
-    let mean = |f: &dyn Fn(&trace::Step) -> u64| m.steps.iter().map(f).sum::<u64>() as f64 / n;
-    let per_cat = |map: &BTreeMap<Category, u64>| {
-        Category::ALL
-            .iter()
-            .map(|c| {
-                (
-                    c.key().to_string(),
-                    map.get(c).copied().unwrap_or(0) as f64 / n,
-                )
-            })
-            .collect()
-    };
-    let f64_routines = m
-        .by_function
-        .iter()
-        .filter(|(name, _)| crate::schema::is_f64_routine(name))
-        .map(|(name, &c)| FunctionShare {
-            name: name.clone(),
-            instructions_per_step: c as f64 / n,
-        })
-        .collect();
-    let mut top: Vec<_> = m.by_function.iter().collect();
-    top.sort_by(|a, b| b.1.cmp(a.1));
-    if !m.unclassified.is_empty() {
-        eprintln!(
-            "note: {} on {}: mnemonics outside the timing table (1 cycle each): {:?}",
-            name, t.key, m.unclassified
-        );
-    }
-    let s = elf.sections;
-    // An allocation routine in the ELF means something could allocate.
-    let alloc_linked = [
-        "__rust_alloc",
-        "__rg_alloc",
-        "__rust_realloc",
-        "NoHeap as core::alloc",
-    ]
-    .iter()
-    .any(|p| elf.has_symbol_containing(p));
-    Ok(ControllerReport {
-        instructions_per_step: m.steps.iter().map(|s| s.instructions).max().unwrap_or(0),
-        instructions_per_step_mean: mean(&|s| s.instructions),
-        cycles_per_step: m.steps.iter().map(|s| s.cycles).max().unwrap_or(0),
-        cycles_per_step_mean: mean(&|s| s.cycles),
-        text_bytes: s.text,
-        rodata_bytes: s.rodata,
-        states_table_bytes: elf.objects.get(&job.samples).copied().map_or(0, u64::from),
-        data_bytes: s.data,
-        bss_bytes: s.bss,
-        flash_bytes: s.text + s.rodata + s.data,
-        ram_bytes: s.data + s.bss + plain.stack_bytes,
-        stack_bytes: plain.stack_bytes,
-        heap_bytes: 0,
-        alloc_linked,
-        max_ulp_vs_host: max_ulp,
-        elf: rel,
-        instructions_by_category: per_cat(&m.by_category),
-        cycles_by_category: per_cat(&m.cycles_by_category),
-        unclassified_mnemonics: m.unclassified.clone(),
-        top_functions: top
-            .into_iter()
-            .take(TOP)
-            .map(|(name, &c)| FunctionShare {
-                name: name.clone(),
-                instructions_per_step: c as f64 / n,
-            })
-            .collect(),
-        f64_routines,
-    })
 }

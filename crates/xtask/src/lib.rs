@@ -10,6 +10,7 @@ pub mod lockfile;
 pub mod maps;
 pub mod markdown;
 pub mod markdown_nd;
+mod measure;
 pub mod nd;
 pub mod run;
 pub mod schema;

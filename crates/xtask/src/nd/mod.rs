@@ -8,6 +8,7 @@ mod host;
 pub mod train;
 
 use core::fmt::Write as _;
+use std::collections::BTreeMap;
 use std::path::Path;
 
 use anyhow::{Context, Result};
@@ -17,6 +18,8 @@ use fuzzymap_manipulator::TaskChain;
 use fuzzymap_sim::{start_on, NdConfig, NdRecording, NdSimulator};
 
 pub use host::HostLaws;
+
+use crate::schema::{ControllerReport, NdExperimentReport};
 
 /// The measured experiments: key (firmware module and `embedded.json` key) and file.
 pub const EXPERIMENTS: [(&str, &str); 3] = [
@@ -99,6 +102,33 @@ pub struct NdExperiment {
     pub host: Vec<(NdLaw, Vec<Vec<f32>>)>,
     /// How many maps and constants PD+FMT has.
     pub maps_described: String,
+}
+
+impl NdExperiment {
+    /// The experiment's part of `embedded.json`, with its measured `targets`.
+    pub fn report(
+        &self,
+        states: usize,
+        traced: usize,
+        stride: usize,
+        targets: BTreeMap<String, BTreeMap<String, ControllerReport>>,
+    ) -> NdExperimentReport {
+        NdExperimentReport {
+            experiment: self.file.to_string(),
+            joints: N,
+            gravity: self.gravity,
+            maps: self.maps_described.clone(),
+            states,
+            states_traced: traced,
+            states_source: format!(
+                "{states} samples of the experiment's closed loop of PD+MBT (f64, {} g, the \
+                 experiment's plant and rate), evenly spaced in time, rounded to f32; run in \
+                 stride-{stride} order",
+                if self.gravity { "exact" } else { "no" }
+            ),
+            targets,
+        }
+    }
 }
 
 fn gains32(g: Gains<f64>) -> Gains<f32> {
