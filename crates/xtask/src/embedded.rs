@@ -4,19 +4,16 @@ use std::collections::BTreeMap;
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::sync::Mutex;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 
-use crate::elf::Elf;
 use crate::law::Law;
 use crate::markdown;
-use crate::run::{self, ulp_distance};
-use crate::schema::{ControllerReport, EmbeddedReport, FunctionShare, Method, TargetReport};
+use crate::measure::{run_jobs, samples_symbol, verdict_ok, Job};
+use crate::schema::{ControllerReport, EmbeddedReport, Method, TargetReport};
 use crate::states::StateSet;
 use crate::target::{Target, TARGETS};
-use crate::trace::{self, Category};
 
 /// Options of `xtask embedded`.
 #[derive(Debug, clap::Args)]
@@ -45,19 +42,22 @@ pub struct Args {
     /// Parallel QEMU runs.
     #[arg(long, default_value_t = 2)]
     pub jobs: usize,
+    /// States every n-joint firmware runs (planar3, ur5-position, so100-position).
+    #[arg(long, default_value_t = 100)]
+    pub nd_states: usize,
+    /// Of those, how many the instruction trace measures.
+    #[arg(long, default_value_t = 10)]
+    pub nd_traced: usize,
 }
 
 /// The firmware's cargo profile, as reported.
 const PROFILE: &str =
     "release: opt-level = 3, lto = \"fat\", codegen-units = 1, panic = \"abort\" (embedded/Cargo.toml)";
-/// How many functions `top_functions` lists.
-const TOP: usize = 16;
-
-fn repo_root() -> PathBuf {
+pub(crate) fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-fn progress(start: Instant, what: &str) {
+pub(crate) fn progress(start: Instant, what: &str) {
     eprintln!("[{:6.1} s] {what}", start.elapsed().as_secs_f64());
 }
 
@@ -69,6 +69,12 @@ pub fn run(args: &Args) -> Result<bool> {
         "--traced {} must be in 1..=--states {}",
         args.traced,
         args.states
+    );
+    anyhow::ensure!(
+        args.nd_traced >= 1 && args.nd_traced <= args.nd_states,
+        "--nd-traced {} must be in 1..=--nd-states {}",
+        args.nd_traced,
+        args.nd_states
     );
     let root = repo_root();
     crate::lockfile::check_same(
@@ -99,33 +105,53 @@ pub fn run(args: &Args) -> Result<bool> {
     )?;
     let host_maps = crate::maps::HostMaps::new(&maps)?;
     progress(start, "maps ready and baked (gen/maps.rs)");
-    let host: BTreeMap<Law, Vec<_>> = Law::ALL
+    let host: BTreeMap<Law, Vec<Vec<f32>>> = Law::ALL
         .iter()
-        .map(|&law| Ok((law, set.host_torques(law, &host_maps)?)))
+        .map(|&law| {
+            let t = set.host_torques(law, &host_maps)?;
+            Ok((law, t.iter().map(|v| v.to_vec()).collect()))
+        })
         .collect::<Result<_>>()?;
+    let nd_stride = (args.nd_states / args.nd_traced).max(1);
+    let nd_sets = crate::nd::EXPERIMENTS
+        .iter()
+        .map(|&e| {
+            progress(
+                start,
+                &format!(
+                    "{}: PD+MBT closed loop for the states, PD+FMT's maps trained as reproduce does",
+                    e.1
+                ),
+            );
+            crate::nd::prepare(&root, e, args.nd_states, nd_stride, &gen)
+        })
+        .collect::<Result<Vec<_>>>()?;
     progress(start, "building the firmware for both targets (release)");
     build(&gen)?;
-    let jobs: Vec<(Target, Law)> = TARGETS
-        .iter()
-        .flat_map(|&t| Law::ALL.iter().map(move |&l| (t, l)))
-        .collect();
-    let results = Mutex::new(BTreeMap::new());
-    let queue = Mutex::new(jobs.into_iter());
-    std::thread::scope(|s| {
-        for _ in 0..args.jobs.max(1) {
-            s.spawn(|| {
-                while let Some((t, law)) = queue.lock().ok().and_then(|mut q| q.next()) {
-                    let r = measure_one(&t, law, &out, &host[&law], args.traced, start);
-                    if let Ok(mut m) = results.lock() {
-                        m.insert((t.key, law), r);
-                    }
-                }
+    let mut jobs: Vec<Job<'_>> = Vec::new();
+    for &t in &TARGETS {
+        for &law in &Law::ALL {
+            jobs.push(Job {
+                target: t,
+                bin: law.name().to_string(),
+                host: &host[&law],
+                samples: "fuzzymap_firmware::states::SAMPLES".into(),
+                traced: args.traced,
             });
         }
-    });
-    let results = results
-        .into_inner()
-        .map_err(|_| anyhow::anyhow!("a worker panicked"))?;
+        for e in &nd_sets {
+            for (law, torques) in &e.host {
+                jobs.push(Job {
+                    target: t,
+                    bin: law.bin(e.key),
+                    host: torques,
+                    samples: samples_symbol(&law.bin(e.key)),
+                    traced: args.nd_traced,
+                });
+            }
+        }
+    }
+    let results = run_jobs(&jobs, &out, args.jobs, start)?;
     let mut report = EmbeddedReport {
         targets: BTreeMap::new(),
         method: Method {
@@ -143,35 +169,34 @@ pub fn run(args: &Args) -> Result<bool> {
                 .into(),
             rustc: rustc_version(),
         },
+        nd: BTreeMap::new(),
     };
     let mut ok = true;
+    let mut checked = |t: &Target, bin: &str| -> Result<ControllerReport> {
+        let r = results
+            .get(&(t.key, bin.to_string()))
+            .context("missing result")?
+            .as_ref()
+            .map_err(|e| anyhow::anyhow!("{bin} on {}: {e:#}", t.key))?;
+        ok &= verdict_ok(r, bin, t.key);
+        Ok(r.clone())
+    };
+    for e in &nd_sets {
+        let mut targets = BTreeMap::new();
+        for t in &TARGETS {
+            let mut laws = BTreeMap::new();
+            for (law, _) in &e.host {
+                laws.insert(law.name().to_string(), checked(t, &law.bin(e.key))?);
+            }
+            targets.insert(t.key.to_string(), laws);
+        }
+        let r = e.report(args.nd_states, args.nd_traced, nd_stride, targets);
+        report.nd.insert(e.key.to_string(), r);
+    }
     for t in &TARGETS {
         let mut controllers = BTreeMap::new();
         for &law in &Law::ALL {
-            let r = results
-                .get(&(t.key, law))
-                .context("missing result")?
-                .as_ref()
-                .map_err(|e| anyhow::anyhow!("{} on {}: {e:#}", law.name(), t.key))?;
-            if r.max_ulp_vs_host != 0 {
-                eprintln!(
-                    "MISMATCH: {} on {}: torques differ from the host by up to {} ulp",
-                    law.name(),
-                    t.key,
-                    r.max_ulp_vs_host
-                );
-                ok = false;
-            }
-            if r.heap_bytes != 0 || r.alloc_linked {
-                eprintln!(
-                    "HEAP: {} on {} links an allocation routine ({} heap bytes)",
-                    law.name(),
-                    t.key,
-                    r.heap_bytes
-                );
-                ok = false;
-            }
-            controllers.insert(law.name().to_string(), r.clone());
+            controllers.insert(law.name().to_string(), checked(t, law.name())?);
         }
         report.targets.insert(
             t.key.to_string(),
@@ -187,6 +212,10 @@ pub fn run(args: &Args) -> Result<bool> {
     write_atomic(&out.join("embedded.json"), &json)?;
     let md = markdown::render(&report);
     write_atomic(&out.join("embedded.md"), &md)?;
+    write_atomic(
+        &out.join("embedded-per-arm.md"),
+        &crate::markdown_nd::per_arm(&report),
+    )?;
     println!("{md}");
     if let (Some(readme), Some(section)) = (&args.readme, &args.section) {
         let text =
@@ -246,116 +275,4 @@ fn build(gen: &Path) -> Result<()> {
         );
     }
     Ok(())
-}
-
-fn measure_one(
-    t: &Target,
-    law: Law,
-    out: &Path,
-    host: &[fuzzymap_arm::Vec2<f32>],
-    traced: usize,
-    start: Instant,
-) -> Result<ControllerReport> {
-    let built = repo_root()
-        .join("embedded/target")
-        .join(t.triple)
-        .join("release")
-        .join(law.name());
-    let rel = format!("elf/{}/{}.elf", t.key, law.name());
-    let elf_path = out.join(&rel);
-    fs::create_dir_all(elf_path.parent().context("elf dir")?)?;
-    fs::copy(&built, &elf_path).with_context(|| format!("copying {}", built.display()))?;
-    let elf = Elf::read(&elf_path)?;
-    let plain = run::run(t, &elf_path)?;
-    if plain.torques.len() != host.len() {
-        bail!(
-            "the firmware printed {} torques, the host has {}",
-            plain.torques.len(),
-            host.len()
-        );
-    }
-    let max_ulp = plain
-        .torques
-        .iter()
-        .zip(host)
-        .flat_map(|(a, b)| [ulp_distance(a[0], b[0]), ulp_distance(a[1], b[1])])
-        .max()
-        .unwrap_or(0);
-    progress(
-        start,
-        &format!(
-            "{} on {}: ran {} states, max {} ulp from the host; tracing {traced}",
-            law.name(),
-            t.key,
-            host.len(),
-            max_ulp
-        ),
-    );
-    let m = trace::measure(t, &elf_path, &elf, traced)?;
-    let n = m.steps.len() as f64;
-    let mean = |f: &dyn Fn(&trace::Step) -> u64| m.steps.iter().map(f).sum::<u64>() as f64 / n;
-    let per_cat = |map: &BTreeMap<Category, u64>| {
-        Category::ALL
-            .iter()
-            .map(|c| {
-                (
-                    c.key().to_string(),
-                    map.get(c).copied().unwrap_or(0) as f64 / n,
-                )
-            })
-            .collect()
-    };
-    let mut top: Vec<_> = m.by_function.iter().collect();
-    top.sort_by(|a, b| b.1.cmp(a.1));
-    if !m.unclassified.is_empty() {
-        eprintln!(
-            "note: {} on {}: mnemonics outside the timing table (1 cycle each): {:?}",
-            law.name(),
-            t.key,
-            m.unclassified
-        );
-    }
-    let s = elf.sections;
-    // An allocation routine in the ELF means something could allocate.
-    let alloc_linked = [
-        "__rust_alloc",
-        "__rg_alloc",
-        "__rust_realloc",
-        "NoHeap as core::alloc",
-    ]
-    .iter()
-    .any(|p| elf.has_symbol_containing(p));
-    Ok(ControllerReport {
-        instructions_per_step: m.steps.iter().map(|s| s.instructions).max().unwrap_or(0),
-        instructions_per_step_mean: mean(&|s| s.instructions),
-        cycles_per_step: m.steps.iter().map(|s| s.cycles).max().unwrap_or(0),
-        cycles_per_step_mean: mean(&|s| s.cycles),
-        text_bytes: s.text,
-        rodata_bytes: s.rodata,
-        states_table_bytes: elf
-            .objects
-            .get("fuzzymap_firmware::states::SAMPLES")
-            .copied()
-            .map_or(0, u64::from),
-        data_bytes: s.data,
-        bss_bytes: s.bss,
-        flash_bytes: s.text + s.rodata + s.data,
-        ram_bytes: s.data + s.bss + plain.stack_bytes,
-        stack_bytes: plain.stack_bytes,
-        heap_bytes: 0,
-        alloc_linked,
-        max_ulp_vs_host: max_ulp,
-        elf: rel,
-        instructions_by_category: per_cat(&m.by_category),
-        cycles_by_category: per_cat(&m.cycles_by_category),
-        unclassified_mnemonics: m.unclassified.clone(),
-        top_functions: top
-            .into_iter()
-            .take(TOP)
-            .map(|(name, &c)| FunctionShare {
-                name: name.clone(),
-                instructions_per_step: c as f64 / n,
-            })
-            .collect(),
-    })
 }

@@ -1,0 +1,21 @@
+//! Firmware `nd_so100_position_fmt`: PD+FMT (Eq. 11) with the baked maps (g mapped where gravity acts) on the 3-joint arm of `experiments/so100-position.toml`, f32.
+
+#![no_std]
+#![no_main]
+
+use cortex_m_rt::entry;
+use fuzzymap_firmware_nd::run_nd;
+
+fuzzymap_firmware_nd::nd_experiment!(
+    arm,
+    "chain_so100_position.rs",
+    "nd_so100_position.rs",
+    "nd_maps_so100_position.rs"
+);
+
+fuzzymap_firmware::firmware_support!();
+
+#[entry]
+fn main() -> ! {
+    run_nd("nd_so100_position_fmt", &arm::SAMPLES, arm::fmt())
+}
