@@ -119,6 +119,9 @@ fn input(i: NdInput) -> String {
         NdInput::Task(k) => format!("NdInput::Task({k})"),
         NdInput::Radius => "NdInput::Radius".into(),
         NdInput::Angle => "NdInput::Angle".into(),
+        NdInput::JointSum { first, last } => {
+            format!("NdInput::JointSum {{ first: {first}, last: {last} }}")
+        }
     }
 }
 

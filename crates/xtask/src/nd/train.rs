@@ -38,6 +38,7 @@ fn config(
         structured,
         gravity,
         prune: true,
+        joint_sums: false,
         domain,
         budget: NdBudget::default(),
     }
