@@ -6,9 +6,9 @@ use fuzzymap_fis::{NoFirePolicy, SugenoMap};
 use fuzzymap_manipulator::{mat_vec, Manipulator};
 use fuzzymap_real::Real;
 
-use super::fmt_maps::NdFmtMaps;
 #[cfg(doc)]
 use super::fmt_maps::NdGravityMap;
+use super::fmt_maps::{NdFmtMaps, NdPrepared};
 use super::{ExactGravity, GravityTerm, NoGravity, Tracking};
 
 use crate::error::Result;
@@ -25,6 +25,8 @@ pub struct PdFmt<A, R, const N: usize, E, G = NoGravity> {
     arm: A,
     gains: Gains<R>,
     maps: NdFmtMaps<E, N, N>,
+    /// The maps' constants and rotation in R, converted once (no f64 in a step).
+    prepared: NdPrepared<R, N, N>,
     gravity: G,
     policy: NoFirePolicy,
 }
@@ -74,6 +76,7 @@ where
         Ok(Self {
             arm,
             gains,
+            prepared: maps.prepare(),
             maps,
             gravity,
             policy: NoFirePolicy::Error,
@@ -109,7 +112,9 @@ where
         let sigma = e.sigma(kp);
         let u: [R; N] = core::array::from_fn(|i| kd * sigma[i]);
         let accel = e.accel_ref(reference, kp);
-        let m = self.maps.mapped(&state.q, &p, self.policy)?;
+        let m = self
+            .maps
+            .mapped_prepared(&self.prepared, &state.q, &p, self.policy)?;
         let a = mat_vec(&m.jt, &u);
         let b = mat_vec(&m.bjinv, &accel);
         let tau: [R; N] = core::array::from_fn(|i| a[i] + b[i]);

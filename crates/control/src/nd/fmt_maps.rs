@@ -73,36 +73,79 @@ pub enum NdRotation {
 }
 
 impl NdRotation {
+    /// The rotation in the law's scalar R, converted once (a law keeps it, so that a step
+    /// runs no f64 operation when R = f32).
+    #[inline]
+    pub fn prepare<R: Real>(&self) -> PreparedRotation<R> {
+        match *self {
+            NdRotation::AboutZ { sign } => PreparedRotation::AboutZ {
+                negative: sign < 0.0,
+            },
+            NdRotation::Axis { axis } => PreparedRotation::Axis {
+                axis: axis.map(R::from_f64),
+            },
+        }
+    }
+
     /// (sin, cos) of the rotation angle for joint angle q1 (one `sin_cos` per step).
     #[inline]
     pub fn sin_cos<R: Real>(&self, q1: R) -> (R, R) {
+        self.prepare::<R>().sin_cos(q1)
+    }
+
+    /// row ← (S row)ᵀ for one row of Kᵀ or B K⁻¹ ([`PreparedRotation::rotate_row`]).
+    #[inline]
+    pub fn rotate_row<R: Real>(&self, sc: (R, R), row: &mut [R]) {
+        self.prepare::<R>().rotate_row(sc, row);
+    }
+}
+
+/// An [`NdRotation`] in the scalar R ([`NdRotation::prepare`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PreparedRotation<R> {
+    /// About ±z.
+    AboutZ {
+        /// About −z.
+        negative: bool,
+    },
+    /// About a unit axis (base coordinates).
+    Axis {
+        /// The unit axis.
+        axis: [R; 3],
+    },
+}
+
+impl<R: Real> PreparedRotation<R> {
+    /// (sin, cos) of the rotation angle for joint angle q1 (one `sin_cos` per step).
+    #[inline]
+    pub fn sin_cos(&self, q1: R) -> (R, R) {
         let (s, c) = q1.sin_cos();
         match *self {
-            NdRotation::AboutZ { sign } if sign < 0.0 => (-s, c),
+            PreparedRotation::AboutZ { negative: true } => (-s, c),
             _ => (s, c),
         }
     }
 
     /// row ← (S row)ᵀ for one row of Kᵀ or B K⁻¹, every 3-block (x, y, z) of it (the pose's
     /// linear and angular parts turn alike; the planar task's (x, y, φ) turns in x, y), given
-    /// (s, c) from [`NdRotation::sin_cos`]: 4 multiplications and 2 additions per block about ±z.
+    /// (s, c) from [`PreparedRotation::sin_cos`]: 4 multiplications and 2 additions per block
+    /// about ±z.
     #[inline]
-    pub fn rotate_row<R: Real>(&self, sc: (R, R), row: &mut [R]) {
+    pub fn rotate_row(&self, sc: (R, R), row: &mut [R]) {
         for block in row.chunks_exact_mut(3) {
             self.rotate_block(sc, block);
         }
     }
 
     #[inline]
-    fn rotate_block<R: Real>(&self, (s, c): (R, R), row: &mut [R]) {
+    fn rotate_block(&self, (s, c): (R, R), row: &mut [R]) {
         match *self {
-            NdRotation::AboutZ { .. } => {
+            PreparedRotation::AboutZ { .. } => {
                 let (x, y) = (row[0], row[1]);
                 row[0] = c * x - s * y;
                 row[1] = s * x + c * y;
             }
-            NdRotation::Axis { axis } => {
-                let k = axis.map(R::from_f64);
+            PreparedRotation::Axis { axis: k } => {
                 let v = [row[0], row[1], row[2]];
                 let kv = k[0] * v[0] + k[1] * v[1] + k[2] * v[2];
                 let cross = [
@@ -160,13 +203,14 @@ pub struct NdFmtMaps<E, const N: usize, const M: usize> {
 #[inline]
 fn eval_slot<R: Real, E: SugenoMap<R>>(
     slot: &NdSlot<E>,
+    constant: R,
     q: &[R],
     p: &[R],
     policy: NoFirePolicy,
     name: &'static str,
 ) -> Result<R> {
     match slot {
-        NdSlot::Constant(c) => Ok(R::from_f64(*c)),
+        NdSlot::Constant(_) => Ok(constant),
         NdSlot::Map { map, inputs, count } => {
             let mut x = [R::ZERO; MAX_GRID_INPUTS];
             let k = (*count).min(MAX_GRID_INPUTS);
@@ -225,7 +269,38 @@ fn check_slot<R: Real, E: SugenoMap<R>, const N: usize, const M: usize>(
     Ok(())
 }
 
+/// What [`NdFmtMaps`] need in the law's scalar R, converted from f64 once
+/// ([`NdFmtMaps::prepare`]): the constant slots' values and the rotation. A law that keeps it
+/// runs no f64 operation in a step when R = f32 (software doubles on a Cortex-M).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NdPrepared<R, const N: usize, const M: usize> {
+    /// The constant slots of Jᵀ (0 where a map stands).
+    jt: [[R; M]; N],
+    /// The constant slots of B J⁻¹ (0 where a map stands).
+    bjinv: [[R; M]; N],
+    /// The rotation of structured maps.
+    rotation: Option<PreparedRotation<R>>,
+}
+
+/// A slot's constant in R (zero for a map).
+fn constant_of<R: Real, E>(slot: &NdSlot<E>) -> R {
+    match slot {
+        NdSlot::Constant(c) => R::from_f64(*c),
+        NdSlot::Map { .. } => R::ZERO,
+    }
+}
+
 impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
+    /// The constants and the rotation in R ([`NdPrepared`]).
+    pub fn prepare<R: Real>(&self) -> NdPrepared<R, N, M> {
+        let of = |m: &[[NdSlot<E>; M]; N]| m.each_ref().map(|r| r.each_ref().map(constant_of));
+        NdPrepared {
+            jt: of(&self.jt),
+            bjinv: of(&self.bjinv),
+            rotation: self.rotation.map(|r| r.prepare()),
+        }
+    }
+
     /// Checks every map's shape: one output, `count` inputs (≤ 8), inputs within q and p;
     /// a rotation needs M = 3 or 6.
     ///
@@ -252,7 +327,8 @@ impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
     }
 
     /// The mapped Jᵀ and B J⁻¹ at joint state q (rad) and task position p; structured maps are
-    /// rotated by q1 exactly (one `sin_cos`). Allocates nothing.
+    /// rotated by q1 exactly (one `sin_cos`). Allocates nothing. (Converts the constants from
+    /// f64 each call: a law calls [`NdFmtMaps::mapped_prepared`].)
     ///
     /// # Errors
     /// [`ControlError::Fis`] naming the matrix when a map fails (no rule fired under
@@ -266,9 +342,27 @@ impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
     where
         E: SugenoMap<R>,
     {
+        self.mapped_prepared(&self.prepare(), q, p, policy)
+    }
+
+    /// [`NdFmtMaps::mapped`] with the constants and rotation of `prepared`
+    /// ([`NdFmtMaps::prepare`] of these maps): the same bits, no f64 operation.
+    ///
+    /// # Errors
+    /// As [`NdFmtMaps::mapped`].
+    pub fn mapped_prepared<R: Real>(
+        &self,
+        prepared: &NdPrepared<R, N, M>,
+        q: &[R; N],
+        p: &[R; M],
+        policy: NoFirePolicy,
+    ) -> Result<NdMappedTerms<R, N, M>>
+    where
+        E: SugenoMap<R>,
+    {
         let mut out = NdMappedTerms {
-            jt: [[R::ZERO; M]; N],
-            bjinv: [[R::ZERO; M]; N],
+            jt: prepared.jt,
+            bjinv: prepared.bjinv,
         };
         for (name, slots, dst) in [
             ("nd jt", &self.jt, &mut out.jt),
@@ -276,11 +370,11 @@ impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
         ] {
             for (row, slot_row) in dst.iter_mut().zip(slots) {
                 for (v, slot) in row.iter_mut().zip(slot_row) {
-                    *v = eval_slot(slot, q, p, policy, name)?;
+                    *v = eval_slot(slot, *v, q, p, policy, name)?;
                 }
             }
         }
-        if let (Some(rot), Some(&q1)) = (&self.rotation, q.first()) {
+        if let (Some(rot), Some(&q1)) = (&prepared.rotation, q.first()) {
             let sc = rot.sin_cos(q1);
             for row in out.jt.iter_mut().chain(out.bjinv.iter_mut()) {
                 rot.rotate_row(sc, row);
@@ -290,41 +384,48 @@ impl<E, const N: usize, const M: usize> NdFmtMaps<E, N, M> {
     }
 }
 
-/// The mapped gravity torques ĝ(q): one slot per joint, a [`GravityMap`] for every n-joint law
-/// (`nd::PdMbt`, `nd::FullModel`, [`super::PdFmt`] with `MappedGravity(map)` or
-/// `GravityCompensation::Mapped(map)`).
+/// The mapped gravity torques ĝ(q) in the scalar R: one slot per joint, a [`GravityMap`] for
+/// every n-joint law (`nd::PdMbt`, `nd::FullModel`, [`super::PdFmt`] with `MappedGravity(map)`
+/// or `GravityCompensation::Mapped(map)`). The constant slots are converted to R once, in
+/// [`NdGravityMap::new`].
 #[derive(Debug, Clone)]
-pub struct NdGravityMap<E, const N: usize> {
+pub struct NdGravityMap<E, const N: usize, R = f64> {
     /// The slot of each g_i, N·m.
-    pub slots: [NdSlot<E>; N],
+    slots: [NdSlot<E>; N],
+    /// The constant slots' values in R (0 where a map stands).
+    constants: [R; N],
     /// The no-fire policy (default in [`NdGravityMap::new`]: [`NoFirePolicy::Error`]).
     pub policy: NoFirePolicy,
 }
 
-impl<E, const N: usize> NdGravityMap<E, N> {
+impl<E: SugenoMap<R>, const N: usize, R: Real> NdGravityMap<E, N, R> {
     /// The map of g from its N slots, no-fire policy [`NoFirePolicy::Error`].
     ///
     /// # Errors
     /// [`ControlError::MapShape`] (`nd g`) for a map of the wrong shape.
-    pub fn new<R: Real>(slots: [NdSlot<E>; N]) -> Result<Self>
-    where
-        E: SugenoMap<R>,
-    {
+    pub fn new(slots: [NdSlot<E>; N]) -> Result<Self> {
         for slot in &slots {
             check_slot::<R, E, N, N>("nd g", slot)?;
         }
+        let constants = slots.each_ref().map(constant_of);
         Ok(Self {
             slots,
+            constants,
             policy: NoFirePolicy::Error,
         })
     }
+
+    /// The slots, one per joint.
+    pub fn slots(&self) -> &[NdSlot<E>; N] {
+        &self.slots
+    }
 }
 
-impl<R: Real, E: SugenoMap<R>, const N: usize> GravityMap<R, N> for NdGravityMap<E, N> {
+impl<R: Real, E: SugenoMap<R>, const N: usize> GravityMap<R, N> for NdGravityMap<E, N, R> {
     fn gravity_torque(&mut self, q: &[R; N], p_task: &[R; N]) -> Result<[R; N]> {
-        let mut g = [R::ZERO; N];
+        let mut g = self.constants;
         for (v, slot) in g.iter_mut().zip(&self.slots) {
-            *v = eval_slot(slot, q, p_task, self.policy, "nd g")?;
+            *v = eval_slot(slot, *v, q, p_task, self.policy, "nd g")?;
         }
         Ok(g)
     }

@@ -11,7 +11,10 @@ mod mbt;
 mod pd;
 
 pub use fmt::PdFmt;
-pub use fmt_maps::{NdFmtMaps, NdGravityMap, NdInput, NdMappedTerms, NdRotation, NdSlot};
+pub use fmt_maps::{
+    NdFmtMaps, NdGravityMap, NdInput, NdMappedTerms, NdPrepared, NdRotation, NdSlot,
+    PreparedRotation,
+};
 pub use full::FullModel;
 pub use law::{Eq10, PdLaw, SlotineLi, TaskLaw};
 pub use mbt::PdMbt;

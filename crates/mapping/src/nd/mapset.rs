@@ -231,12 +231,12 @@ impl NdMapSet {
     /// As [`NdMapSet::to_fmt_maps`].
     pub fn to_gravity_map<R: Real, const N: usize>(
         &self,
-    ) -> Result<Option<NdGravityMap<Evaluator<R>, N>>> {
+    ) -> Result<Option<NdGravityMap<Evaluator<R>, N, R>>> {
         if !self.maps_gravity() {
             return Ok(None);
         }
         let slots = self.slots::<R, N, 1>(NdMatrix::Gravity)?.map(|[x]| x);
-        NdGravityMap::new::<R>(slots)
+        NdGravityMap::new(slots)
             .map(Some)
             .map_err(|e| MappingError::Config {
                 key: "g".into(),

@@ -219,12 +219,12 @@ impl Baked {
         })
     }
 
-    fn gravity_map(&self, maps: &NdMapSet) -> Result<NdGravityMap<BakedMap<'_, f32>, N>> {
+    fn gravity_map(&self, maps: &NdMapSet) -> Result<NdGravityMap<BakedMap<'_, f32>, N, f32>> {
         let v = self.slots_of(maps, NdMatrix::Gravity);
         let slots: [NdSlot<_>; N] = v
             .try_into()
             .map_err(|_| anyhow::anyhow!("g: expected {N} slots"))?;
-        Ok(NdGravityMap::new::<f32>(slots)?)
+        Ok(NdGravityMap::new(slots)?)
     }
 }
 

@@ -329,10 +329,12 @@ fn to_rust(laws: &HostLaws, samples: &[NdSample], slots: &str) -> String {
         ("nd::PdMbt::new", "nd::FullModel::new")
     };
     let fmt = if laws.gravity {
-        "nd::PdFmt::with_gravity(chain::task_chain()?, FMT_GAINS, FMT_MAPS.clone(), \
-         MappedGravity(NdGravityMap::new::<f32>(G_SLOTS.clone()).ok()?)).ok()"
+        format!(
+            "nd::PdFmt::with_gravity(chain::task_chain()?, FMT_GAINS, FMT_MAPS.clone(), \
+             MappedGravity(NdGravityMap::<_, {N}, f32>::new(G_SLOTS.clone()).ok()?)).ok()"
+        )
     } else {
-        "nd::PdFmt::new(chain::task_chain()?, FMT_GAINS, FMT_MAPS.clone()).ok()"
+        "nd::PdFmt::new(chain::task_chain()?, FMT_GAINS, FMT_MAPS.clone()).ok()".to_string()
     };
     let _ = writeln!(
         s,
