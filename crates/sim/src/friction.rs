@@ -46,7 +46,7 @@ impl CoulombModel {
     #[inline]
     pub fn sign(&self, qd: f64) -> f64 {
         match *self {
-            CoulombModel::Tanh { velocity_scale } => saturating_tanh(qd / velocity_scale),
+            CoulombModel::Tanh { velocity_scale } => saturating_tanh_of_ratio(qd, velocity_scale),
             CoulombModel::Sign => {
                 if qd > 0.0 {
                     1.0
@@ -68,12 +68,16 @@ pub(crate) const TANH_SATURATION: f64 = 20.0;
 /// 2⁻¹⁰⁷⁴; 745.2 has a margin).
 pub(crate) const GAUSSIAN_UNDERFLOW: f64 = 745.2;
 
-/// tanh x, with ±1 for |x| ≥ [`TANH_SATURATION`] without calling libm (the same bits: the
-/// Coulomb term of a joint that moves faster than 20 ε is F · sgn q̇ exactly).
+/// tanh(q̇/ε) for ε > 0, with ±1 for |q̇/ε| ≥ [`TANH_SATURATION`] without calling libm (the
+/// same bits: the Coulomb term of a joint that moves faster than 20 ε is F · sgn q̇ exactly),
+/// the saturated value signed by q̇ itself (the quotient has q̇'s sign: ε > 0). Performance (issue 12):
+/// the branch on |q̇/ε| is predicted, so in saturation the Coulomb term waits for q̇ only,
+/// not for the division, which leaves the RK4 stages' velocity chain.
 #[inline]
-pub(crate) fn saturating_tanh(x: f64) -> f64 {
+pub(crate) fn saturating_tanh_of_ratio(qd: f64, velocity_scale: f64) -> f64 {
+    let x = qd / velocity_scale;
     if x.abs() >= TANH_SATURATION {
-        1.0_f64.copysign(x)
+        1.0_f64.copysign(qd)
     } else {
         x.tanh()
     }
@@ -323,24 +327,40 @@ mod tests {
 
     #[test]
     fn saturating_tanh_is_libm_tanh_on_both_sides_of_the_threshold() {
-        for t in [
-            TANH_SATURATION,
-            19.0,
-            19.5,
-            21.0,
-            22.0,
-            25.0,
-            1e3,
-            f64::INFINITY,
-        ] {
-            for x in around(t).into_iter().chain(around(-t)) {
-                assert_eq!(saturating_tanh(x).to_bits(), x.tanh().to_bits(), "{x}");
+        for eps in [1e-3, 1.0, 0.37, 3e-7] {
+            for t in [
+                TANH_SATURATION,
+                19.0,
+                19.5,
+                21.0,
+                22.0,
+                25.0,
+                1e3,
+                f64::INFINITY,
+            ] {
+                for x in around(t * eps).into_iter().chain(around(-t * eps)) {
+                    let want = (x / eps).tanh();
+                    let got = saturating_tanh_of_ratio(x, eps);
+                    assert_eq!(got.to_bits(), want.to_bits(), "{x} / {eps}");
+                }
             }
+            let got = saturating_tanh_of_ratio(-0.0, eps);
+            assert_eq!(got.to_bits(), (-0.0_f64).to_bits());
+            assert!(saturating_tanh_of_ratio(f64::NAN, eps).is_nan());
         }
-        assert_eq!(saturating_tanh(-0.0).to_bits(), (-0.0_f64).to_bits());
-        assert!(saturating_tanh(f64::NAN).is_nan());
         // The threshold is not vacuous: below ≈ 19 libm's tanh is not 1.
         assert!(18.0_f64.tanh() < 1.0);
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn saturating_tanh_of_ratio_is_libm_tanh_bit_for_bit(
+            qd in -50.0..50.0_f64,
+            eps in 1e-6..1.0_f64,
+        ) {
+            let want = (qd / eps).tanh();
+            proptest::prop_assert_eq!(saturating_tanh_of_ratio(qd, eps).to_bits(), want.to_bits());
+        }
     }
 
     #[test]

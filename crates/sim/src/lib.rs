@@ -7,6 +7,7 @@ mod metrics;
 mod nd;
 mod observer;
 mod plant;
+mod references;
 mod rng;
 mod sensor;
 mod sim;

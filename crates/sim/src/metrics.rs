@@ -52,8 +52,7 @@ struct Accumulator {
 }
 
 impl Accumulator {
-    fn push(&mut self, err: Vec2<f64>, tau: Vec2<f64>) {
-        let e = err[0].hypot(err[1]);
+    fn push(&mut self, err: Vec2<f64>, e: f64, tau: Vec2<f64>) {
         self.n += 1;
         let d = e - self.mean;
         self.mean += d / self.n as f64;
@@ -114,9 +113,16 @@ impl MetricsCollector {
 
     /// Adds the sample at `t`: position error p_d − p (m) and applied torque τ (N m).
     pub fn push(&mut self, t: f64, err: Vec2<f64>, tau: Vec2<f64>) {
-        self.whole.push(err, tau);
+        self.push_with_norm(t, err, err[0].hypot(err[1]), tau);
+    }
+
+    /// [`push`](Self::push) with e = ‖p_d − p‖ (m) already computed by the caller as
+    /// `err[0].hypot(err[1])` (the simulator's error-bound check has it), so the same bits
+    /// without a second `hypot`.
+    pub fn push_with_norm(&mut self, t: f64, err: Vec2<f64>, error_m: f64, tau: Vec2<f64>) {
+        self.whole.push(err, error_m, tau);
         if self.in_excl_window(t) {
-            self.excl.push(err, tau);
+            self.excl.push(err, error_m, tau);
         }
     }
 

@@ -7,7 +7,11 @@ use fuzzymap_control::JointState;
 
 use crate::error::Result;
 use crate::friction::{ActuatorLag, CoulombModel, Friction};
-use crate::stage::{Pivot, StageInertia};
+use crate::stage::{Pivot, StageInertia, TAYLOR_MAX_DELTA};
+
+/// |q2 − pivot| (rad) at a step's start beyond which [`Plant::rk4_steps`] takes a new pivot:
+/// half the Taylor range, so the step's stages (δ + up to dt |q̇2| more) stay inside it.
+const REPIVOT_DELTA: f64 = 0.5 * TAYLOR_MAX_DELTA;
 
 /// Scale factors that make the plant differ from the model the controller uses.
 ///
@@ -170,9 +174,11 @@ impl Plant {
 
     /// `steps` RK4 steps of length `dt` (s), step i under the torque `torque()` returns for it
     /// (N m, e.g. [`ActuatorLag::advance`]): [`rk4_step`](Self::rk4_step) `steps` times, the
-    /// same arithmetic except that step i > 0 takes its stages' sines and cosines by angle
-    /// addition from `sin_cos` of step i − 1's start (|δ| ≤ 2 dt |q̇2|), so that `sin_cos`
-    /// runs alongside step i − 1 instead of ahead of step i's first stage.
+    /// same arithmetic except that every step takes its stages' sines and cosines from one
+    /// `sin_cos` of the first step's q2 (the pivot; |δ| ≤ (i + 1) dt |q̇2| for step i, a
+    /// new pivot at a step's start once |δ| there exceeds half the Taylor range), so that a
+    /// control period of 10 steps runs one `sin_cos`, beside the controller's step, instead
+    /// of one per step.
     ///
     /// # Errors
     /// As [`rk4_step`](Self::rk4_step), at the first failing step.
@@ -185,10 +191,12 @@ impl Plant {
     ) -> Result<JointState<f64>> {
         let mut state = *s;
         let mut pivot = Pivot::at(state.q[1]);
-        for i in 0..steps {
-            let here = if i == 0 { pivot } else { Pivot::at(state.q[1]) };
+        for _ in 0..steps {
+            // NaN: no new pivot; rk4_step_from reports the non-finite state.
+            if (state.q[1] - pivot.q2()).abs() > REPIVOT_DELTA {
+                pivot = Pivot::at(state.q[1]);
+            }
             state = self.rk4_step_from(&state, torque(), dt, pivot)?;
-            pivot = here;
         }
         Ok(state)
     }
@@ -208,7 +216,8 @@ impl Plant {
         let frictionless = self.friction.is_zero();
         let add = |a: Vec2<f64>, b: Vec2<f64>, h: f64| [a[0] + h * b[0], a[1] + h * b[1]];
         let half = 0.5 * dt;
-        // δ of the step's start from the pivot: exact (Fast2Sum), +0 for rk4_step.
+        // δ of the step's start from the pivot: exact when both are within a factor 2 of each
+        // other (Sterbenz), +0 for rk4_step.
         let d0 = s.q[1] - pivot.q2();
         let sc0 = pivot.sin_cos_at(d0);
         // Stage i sits at q2 + δ_i, δ_i = h_i · q̇2 of the stage before.

@@ -1,14 +1,15 @@
 //! The closed loop: a discrete controller with zero-order hold driving the RK4-integrated plant.
 
 use fuzzymap_arm::{Elbow, Vec2};
-use fuzzymap_control::{Controller, JointState};
+use fuzzymap_control::{Controller, JointState, TaskReference};
 
 use crate::error::{Result, SimError};
 use crate::metrics::{Metrics, MetricsCollector};
 use crate::observer::{Observer, Sample};
 use crate::plant::Plant;
+use crate::references::sample_references;
 use crate::sensor::{Sensor, SensorConfig};
-use crate::trajectory::{check_trajectory, sample_count, Trajectory};
+use crate::trajectory::{sample_count, Trajectory};
 
 /// Where the run starts.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -231,14 +232,14 @@ impl Simulator {
         let ts = cfg.period();
         let duration = cfg.duration_s.unwrap_or_else(|| trajectory.duration());
         let arm = self.plant.arm();
-        check_trajectory(
+        let n = sample_count(duration, ts);
+        let references = sample_references(
             trajectory,
             arm.params(),
             cfg.singularity_margin_m,
-            ts,
-            duration,
+            cfg.control_rate_hz,
+            n,
         )?;
-        let n = sample_count(duration, ts);
         let mut sensor = Sensor::new(cfg.sensor, arm.params().kr, ts);
         let jumps = trajectory
             .jump_times()
@@ -251,15 +252,16 @@ impl Simulator {
         let dt = ts / cfg.substeps as f64;
         let mut t = 0.0;
         let mut actuator = self.plant.actuator();
-        for k in 0..=n {
+        for (k, &reference) in references.iter().enumerate() {
             t = k as f64 / cfg.control_rate_hz;
-            let sample = self.sample(k, t, &state, controller, trajectory, &mut sensor)?;
-            metrics.push(
+            let sample = self.sample(k, t, &state, controller, reference, &mut sensor)?;
+            metrics.push_with_norm(
                 t,
                 [
                     sample.reference.p[0] - sample.p[0],
                     sample.reference.p[1] - sample.p[1],
                 ],
+                sample.error_m,
                 sample.tau,
             );
             observer.on_sample(&sample)?;
@@ -284,18 +286,17 @@ impl Simulator {
     }
 
     /// Measures, checks and asks the controller at sample k.
-    fn sample<C, T>(
+    fn sample<C>(
         &self,
         k: usize,
         t: f64,
         state: &JointState<f64>,
         controller: &mut C,
-        trajectory: &T,
+        reference: TaskReference<f64>,
         sensor: &mut Sensor,
     ) -> Result<Sample>
     where
         C: Controller<f64> + ?Sized,
-        T: Trajectory + ?Sized,
     {
         if !state.q.iter().chain(state.qd.iter()).all(|v| v.is_finite()) {
             return Err(SimError::NonFiniteState {
@@ -304,7 +305,6 @@ impl Simulator {
             });
         }
         let arm = self.plant.arm();
-        let reference = trajectory.reference(t);
         // p and ṗ = J q̇ from one evaluation of the sines and cosines.
         let (p, jacobian) = arm.forward_kinematics_and_jacobian(state.q);
         let p_dot = jacobian.mul_vec(state.qd);

@@ -1,0 +1,90 @@
+//! The desired trajectory at every control sample of a run, evaluated once and checked before
+//! the run starts.
+//!
+//! Performance (issue 12): [`Simulator::run`](crate::Simulator::run) used to check the
+//! trajectory with [`check_trajectory`](crate::check_trajectory) (one evaluation per sample)
+//! and then evaluate it again at every sample; now it evaluates each sample once, keeps the
+//! values, checks them the same way and runs on them. The run sees the same bits as before.
+
+use fuzzymap_arm::ArmParams;
+use fuzzymap_control::TaskReference;
+
+use crate::error::{Result, SimError};
+use crate::trajectory::Trajectory;
+
+/// p_d (m), ṗ_d (m/s), p̈_d (m/s²) at t_k = k / `rate_hz`, k = 0 … `n`, the times of a run.
+///
+/// Checked as [`check_trajectory`](crate::check_trajectory) checks (at the run's own times
+/// instead of k · period, which may differ from them by an ulp): every value finite and
+/// |l1 − l2| + margin ≤ ‖p_d‖ ≤ l1 + l2 − margin, at each sample and just after each jump
+/// (t_j + 10⁻⁹ s).
+///
+/// # Errors
+/// [`SimError::NonFiniteReference`] or [`SimError::Unreachable`] naming the first bad time.
+pub(crate) fn sample_references<T: Trajectory + ?Sized>(
+    trajectory: &T,
+    arm: &ArmParams<f64>,
+    margin_m: f64,
+    rate_hz: f64,
+    n: usize,
+) -> Result<Vec<TaskReference<f64>>> {
+    let r_min = (arm.l1 - arm.l2).abs() + margin_m;
+    let r_max = arm.l1 + arm.l2 - margin_m;
+    let check = |t: f64, r: &TaskReference<f64>| -> Result<()> {
+        for (what, v) in [("position", r.p), ("velocity", r.v), ("acceleration", r.a)] {
+            if !(v[0].is_finite() && v[1].is_finite()) {
+                return Err(SimError::NonFiniteReference { t, what });
+            }
+        }
+        let radius = r.p[0].hypot(r.p[1]);
+        if !(radius >= r_min && radius <= r_max) {
+            return Err(SimError::Unreachable {
+                t,
+                x: r.p[0],
+                y: r.p[1],
+                radius,
+                r_min,
+                r_max,
+            });
+        }
+        Ok(())
+    };
+    let mut refs = Vec::with_capacity(n + 1);
+    for k in 0..=n {
+        let t = k as f64 / rate_hz;
+        let r = trajectory.reference(t);
+        check(t, &r)?;
+        refs.push(r);
+    }
+    for t in trajectory.jump_times().into_iter().map(|t| t + 1e-9) {
+        check(t, &trajectory.reference(t))?;
+    }
+    Ok(refs)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{check_trajectory, Circle, Eq19};
+
+    #[test]
+    fn the_samples_are_the_trajectory_at_the_run_times_bit_for_bit() {
+        let arm = ArmParams::table1();
+        let refs = sample_references(&Eq19::paper(), &arm, 0.01, 1000.0, 20_000).unwrap();
+        assert_eq!(refs.len(), 20_001);
+        for k in [0, 1, 3, 999, 10_000, 13_337, 20_000] {
+            let want = Eq19::paper().reference(k as f64 / 1000.0);
+            assert_eq!(format!("{:?}", refs[k]), format!("{want:?}"), "k = {k}");
+        }
+    }
+
+    #[test]
+    fn an_unreachable_trajectory_is_refused_as_check_trajectory_refuses_it() {
+        let arm = ArmParams::table1();
+        // A circle reaching past l1 + l2 − margin.
+        let c = Circle::new([0.0, 0.0], arm.l1 + arm.l2, 1.0, 0.0, 2.0).unwrap();
+        let got = sample_references(&c, &arm, 0.01, 1000.0, 2000).unwrap_err();
+        let want = check_trajectory(&c, &arm, 0.01, 1e-3, 2.0).unwrap_err();
+        assert_eq!(got.to_string(), want.to_string());
+    }
+}
