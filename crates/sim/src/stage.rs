@@ -14,9 +14,10 @@
 //!   the stage falls back to `sin_cos` of its angle.
 //! * **No division on the velocity chain.** det B depends on the stage angle only, so
 //!   1/det B is computed as soon as the angle is known, in parallel with the previous stage,
-//!   and q̈ = (adj B · r) · (1/det B) multiplies.
+//!   and q̈ = (adj B · r) · (1/det B) multiplies, with adj B distributed over the terms of r
+//!   so that the chain from q̇ to q̈ is short ([`StageInertia::acceleration`]).
 
-use fuzzymap_arm::{Arm, Mat2, Vec2};
+use fuzzymap_arm::{Arm, Vec2};
 use fuzzymap_real::Real;
 
 /// |δ| (rad) up to which [`Pivot::sin_cos_at`] uses the Taylor polynomials: 2⁻⁷ ≈ 7.8·10⁻³.
@@ -101,49 +102,58 @@ fn taylor6(a: &[f64; 7], d: f64, d2: f64, d4: f64) -> f64 {
     a[0] + ((a[1] * d + d2 * t1) + d4 * t2)
 }
 
-/// The terms of the forward dynamics that depend on the stage angle only: B (Eq. 4), 1/det B
-/// and h sin q2 (Eq. 5).
+/// The terms of the forward dynamics that depend on the stage angle only: adj B (Eq. 4),
+/// adj B · h sin q2 (Eq. 5) and 1/det B.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct StageInertia {
-    /// B, kg m².
-    b: Mat2<f64>,
+    /// adj B = [[b22, −b12], [−b21, b11]], kg m².
+    adj: [[f64; 2]; 2],
+    /// adj B · h sin q2, (kg m²)².
+    adj_h_sin: [[f64; 2]; 2],
     /// 1 / det B, 1/(kg m²)².
     inv_det: f64,
-    /// h sin q2, kg m².
-    h_sin: f64,
 }
 
 impl StageInertia {
-    /// B, 1/det B and h sin q2 from (sin q2, cos q2).
+    /// adj B, adj B · h sin q2 and 1/det B from (sin q2, cos q2).
     #[inline]
     pub(crate) fn new(arm: &Arm<f64>, (sin_q2, cos_q2): (f64, f64)) -> Self {
         let b = arm.mass_matrix_from_cos(cos_q2);
+        let m = &b.0;
+        let adj = [[m[1][1], -m[0][1]], [-m[1][0], m[0][0]]];
+        let hs = arm.h() * sin_q2;
         StageInertia {
-            b,
+            adj,
+            adj_h_sin: adj.map(|row| row.map(|a| a * hs)),
             inv_det: 1.0 / b.det(),
-            h_sin: arm.h() * sin_q2,
         }
     }
 
-    /// q̈ = B⁻¹ (τ − C q̇ − F q̇), rad/s² (Eq. 1 with g = 0): the expressions of
-    /// [`Arm::forward_dynamics`] (C from Eq. 5 as `Arm::coriolis`) with the division by det B
-    /// replaced by the product with 1/det B (≤ 1 ulp more rounding). No finiteness check: NaN
-    /// and ∞ propagate; the caller checks once per RK4 step.
+    /// q̈ = B⁻¹ (τ − C q̇ − F q̇), rad/s² (Eq. 1 with g = 0), the model of
+    /// [`Arm::forward_dynamics`] with C q̇ of Eq. 5 written out,
+    ///
+    /// τ − C q̇ − F q̇ = (τ1 − μ1 q̇1 + h s2 q̇2 (2 q̇1 + q̇2), τ2 − μ2 q̇2 − h s2 q̇1²),
+    ///
+    /// and adj B distributed over the terms, so that the terms linear and quadratic in q̇ are
+    /// summed last and 1/det B multiplies the sum:
+    /// q̈_j = ((adj_j1 (τ1 − μ1 q̇1) + adj_j2 (τ2 − μ2 q̇2)) + ((adj_j1 h s2 q̇2)(2 q̇1 + q̇2) −
+    /// (adj_j2 h s2 q̇1) q̇1)) / det B. Performance (issue 12): from q̇ to q̈ the chain is
+    /// five operations deep instead of ten; the rounding differs from
+    /// [`Arm::forward_dynamics`]' by a few ε of the terms' scale (|adj B| |r| / det B). No
+    /// finiteness check: NaN and ∞ propagate; the caller checks once per RK4 step.
     #[inline]
     pub(crate) fn acceleration(&self, arm: &Arm<f64>, qd: Vec2<f64>, tau: Vec2<f64>) -> Vec2<f64> {
-        let hs = self.h_sin;
-        let c = Mat2::new(-hs * qd[1], -hs * (qd[0] + qd[1]), hs * qd[0], 0.0);
-        let cqd = c.mul_vec(qd);
         let p = arm.params();
-        let rhs = [
-            tau[0] - cqd[0] - p.mu1 * qd[0],
-            tau[1] - cqd[1] - p.mu2 * qd[1],
-        ];
-        let m = &self.b.0;
-        [
-            (m[1][1] * rhs[0] - m[0][1] * rhs[1]) * self.inv_det,
-            (m[0][0] * rhs[1] - m[1][0] * rhs[0]) * self.inv_det,
-        ]
+        let (v0, v1) = (qd[0], qd[1]);
+        let r = [tau[0] - p.mu1 * v0, tau[1] - p.mu2 * v1];
+        let w = 2.0 * v0 + v1;
+        let row = |j: usize| {
+            let (a, ah) = (&self.adj[j], &self.adj_h_sin[j]);
+            let linear = a[0] * r[0] + a[1] * r[1];
+            let quadratic = (ah[0] * v1) * w - (ah[1] * v0) * v0;
+            (linear + quadratic) * self.inv_det
+        };
+        [row(0), row(1)]
     }
 }
 
@@ -155,15 +165,6 @@ mod tests {
 
     fn arm() -> Arm<f64> {
         Arm::new(ArmParams::table1()).unwrap()
-    }
-
-    /// |a − b| in units of the last place of the larger magnitude (0 when equal).
-    fn ulps(a: f64, b: f64) -> f64 {
-        let scale = a.abs().max(b.abs());
-        if scale == 0.0 {
-            return 0.0;
-        }
-        (a - b).abs() / (f64::EPSILON * 2f64.powi(scale.log2().floor() as i32))
     }
 
     #[test]
@@ -227,10 +228,11 @@ mod tests {
             let start = q2 - h * v1;
             let (qd, tau) = ([v0, v1], [t0, t1]);
             let reference = arm.forward_dynamics([0.3, q2], qd, tau).unwrap();
-            // With libm's pair: only 1/det B instead of ÷ det B differs, ≤ 2 ulp.
+            // With libm's pair: the same B and h sin q2; the terms are summed in another order
+            // and multiplied by 1/det B, so the error is bounded by the terms' scale
+            // (|adj B| |r| / det B), not by |q̈| (cancellation).
             let exact = StageInertia::new(&arm, Real::sin_cos(q2)).acceleration(&arm, qd, tau);
-            // With the angle-addition pair: B, C move by ~1 ulp of their entries, so the error
-            // is bounded by the entries' scale (|adj B| |r| / det B), not by |q̈| (cancellation).
+            // With the Taylor pair: B, C move by ~1 ulp of their entries too.
             let at = StageInertia::new(&arm, Pivot::at(start).sin_cos_at(q2 - start));
             let fast = at.acceleration(&arm, qd, tau);
             let b = arm.mass_matrix([0.0, q2]);
@@ -238,8 +240,8 @@ mod tests {
             let r_scale = t0.abs().max(t1.abs()) + 3.0 * arm.h() * 2500.0 + 50.0;
             let scale = (b.at(0, 0) + 2.0 * b.at(0, 1).abs() + b.at(1, 1)) * r_scale / det;
             for j in 0..2 {
-                prop_assert!(ulps(exact[j], reference[j]) <= 2.0,
-                    "1/det {j}: {} vs {}", exact[j], reference[j]);
+                prop_assert!((exact[j] - reference[j]).abs() <= 8.0 * f64::EPSILON * scale,
+                    "libm pair {j}: {} vs {}", exact[j], reference[j]);
                 prop_assert!((fast[j] - reference[j]).abs() <= 8.0 * f64::EPSILON * scale,
                     "stage {j}: {} vs {}", fast[j], reference[j]);
             }
