@@ -83,6 +83,29 @@ pub(crate) fn saturating_tanh_of_ratio(qd: f64, velocity_scale: f64) -> f64 {
     }
 }
 
+/// The smallest v > 0 with fl(v/ε) ≥ [`TANH_SATURATION`] (ε > 0): fl(q̇/ε) is odd and
+/// monotonic in q̇, so |q̇| ≥ v exactly when [`saturating_tanh_of_ratio`] returns ±1 without
+/// libm. Found by stepping ulps from fl(20 ε); ∞ (never saturate by speed) if ε is not a
+/// finite positive number or the boundary is not within 64 ulps.
+pub(crate) fn tanh_saturation_speed(velocity_scale: f64) -> f64 {
+    let saturates = |v: f64| v / velocity_scale >= TANH_SATURATION;
+    let mut v = TANH_SATURATION * velocity_scale;
+    if !(velocity_scale > 0.0 && v.is_finite() && v > 0.0) {
+        return f64::INFINITY;
+    }
+    for _ in 0..64 {
+        let down = f64::from_bits(v.to_bits() - 1);
+        if !saturates(v) {
+            v = f64::from_bits(v.to_bits() + 1);
+        } else if saturates(down) {
+            v = down;
+        } else {
+            return v;
+        }
+    }
+    f64::INFINITY
+}
+
 /// e^{−x²}, with +0 for x² > [`GAUSSIAN_UNDERFLOW`] without calling libm (the same bits: the
 /// Stribeck term of a joint faster than ≈ 27.3 v_s is exactly zero).
 #[inline]
@@ -192,14 +215,46 @@ impl Friction {
     /// F_c · sgn_ε(q̇).
     #[inline]
     pub fn joint(&self, j: usize, qd: f64) -> f64 {
+        self.level(j, qd) * self.sign.sign(qd)
+    }
+
+    /// F_c + (F_s − F_c) e^{−(q̇/v_s)²} of joint j, N m (F_c when F_s = F_c).
+    #[inline]
+    fn level(&self, j: usize, qd: f64) -> f64 {
         let (fc, fs) = (self.coulomb_nm[j], self.static_nm[j]);
-        let level = if fs > fc {
+        if fs > fc {
             let x = qd / self.stribeck_velocity_rad_s[j];
             fc + (fs - fc) * gaussian(x)
         } else {
             fc
+        }
+    }
+
+    /// [`torque`](Self::torque), bit for bit, given `saturation_speed` =
+    /// [`tanh_saturation_speed`] of the tanh model's ε (∞ for the sign model): a joint at
+    /// |q̇| ≥ it has sgn_ε(q̇) = ±1 (the sign of q̇) without the division q̇/ε, which leaves
+    /// the RK4 stages' velocity chain (performance, issue 12).
+    #[inline]
+    pub(crate) fn torque_saturating(&self, qd: Vec2<f64>, saturation_speed: f64) -> Vec2<f64> {
+        let joint = |j: usize| {
+            let v = qd[j];
+            let sign = if v.abs() >= saturation_speed {
+                1.0_f64.copysign(v)
+            } else {
+                self.sign.sign(v)
+            };
+            self.level(j, v) * sign
         };
-        level * self.sign.sign(qd)
+        [joint(0), joint(1)]
+    }
+
+    /// The speed (rad/s) at and above which this model's sgn_ε is ±1 exactly:
+    /// [`tanh_saturation_speed`] of ε for the tanh model, ∞ for the sign model.
+    pub(crate) fn saturation_speed(&self) -> f64 {
+        match self.sign {
+            CoulombModel::Tanh { velocity_scale } => tanh_saturation_speed(velocity_scale),
+            CoulombModel::Sign => f64::INFINITY,
+        }
     }
 
     /// The Coulomb + Stribeck torque of both joints, N m.
@@ -352,7 +407,50 @@ mod tests {
         assert!(18.0_f64.tanh() < 1.0);
     }
 
+    #[test]
+    fn the_saturation_speed_is_the_first_float_that_saturates() {
+        for eps in [1e-3, 1.0, 0.37, 3e-7, 1e-2, 0.1, 7.3e-4] {
+            let v = tanh_saturation_speed(eps);
+            let down = f64::from_bits(v.to_bits() - 1);
+            assert!(
+                v / eps >= TANH_SATURATION && down / eps < TANH_SATURATION,
+                "{eps}"
+            );
+        }
+        assert!(tanh_saturation_speed(f64::MAX).is_infinite());
+    }
+
     proptest::proptest! {
+        #[test]
+        fn torque_saturating_is_torque_bit_for_bit(
+            ulps in -4_i64..4,
+            base in proptest::sample::select(vec![0.0, 0.5, 1.0, 2.0, 30.0]),
+            sign in proptest::sample::select(vec![1.0, -1.0]),
+            eps in proptest::sample::select(vec![1e-3, 0.37, 1e-2]),
+            fc in 0.0..2.0_f64,
+            stribeck in proptest::bool::ANY,
+        ) {
+            let f = Friction {
+                coulomb_nm: [fc, 0.5 * fc],
+                static_nm: if stribeck { [1.5 * fc, fc] } else { [fc, 0.5 * fc] },
+                sign: CoulombModel::Tanh { velocity_scale: eps },
+                ..Friction::default()
+            };
+            // Around the threshold 20 ε (base 1) and elsewhere.
+            let t = tanh_saturation_speed(eps);
+            let v = if base == 1.0 { t } else { base * 20.0 * eps };
+            let v = sign * f64::from_bits((v.to_bits() as i64 + ulps).max(0) as u64);
+            let qd = [v, -0.7 * v];
+            let (got, want) = (f.torque_saturating(qd, t), f.torque(qd));
+            for j in 0..2 {
+                proptest::prop_assert_eq!(got[j].to_bits(), want[j].to_bits(), "{} {}", v, j);
+            }
+            let sign_model = Friction { sign: CoulombModel::Sign, ..f };
+            let got = sign_model.torque_saturating(qd, sign_model.saturation_speed());
+            let want = sign_model.torque(qd);
+            proptest::prop_assert_eq!(got[0].to_bits(), want[0].to_bits());
+        }
+
         #[test]
         fn saturating_tanh_of_ratio_is_libm_tanh_bit_for_bit(
             qd in -50.0..50.0_f64,

@@ -71,6 +71,8 @@ impl PlantScales {
 pub struct Plant {
     arm: Arm<f64>,
     friction: Friction,
+    /// `friction.saturation_speed()`, rad/s (computed once).
+    saturation_speed: f64,
     actuator: ActuatorLag,
 }
 
@@ -83,6 +85,7 @@ impl Plant {
         Ok(Plant {
             arm: Arm::new(params)?,
             friction: Friction::default(),
+            saturation_speed: Friction::default().saturation_speed(),
             actuator: ActuatorLag::none(),
         })
     }
@@ -103,6 +106,7 @@ impl Plant {
     pub fn with_friction(mut self, friction: Friction) -> Result<Self> {
         friction.validate()?;
         self.friction = friction;
+        self.saturation_speed = friction.saturation_speed();
         Ok(self)
     }
 
@@ -133,7 +137,7 @@ impl Plant {
     /// Coulomb + Stribeck friction torque τ_c(q̇), N m.
     #[inline]
     pub fn coulomb(&self, qd: Vec2<f64>) -> Vec2<f64> {
-        self.friction.torque(qd)
+        self.friction.torque_saturating(qd, self.saturation_speed)
     }
 
     /// Joint acceleration q̈, rad/s², under the joint torque τ, N m.
