@@ -424,7 +424,8 @@ mod tests {
         #[test]
         fn torque_saturating_is_torque_bit_for_bit(
             ulps in -4_i64..4,
-            base in proptest::sample::select(vec![0.0, 0.5, 1.0, 2.0, 30.0]),
+            base in proptest::sample::select(vec![0.0, 0.5, 2.0, 30.0]),
+            at_threshold in proptest::bool::ANY,
             sign in proptest::sample::select(vec![1.0, -1.0]),
             eps in proptest::sample::select(vec![1e-3, 0.37, 1e-2]),
             fc in 0.0..2.0_f64,
@@ -436,9 +437,9 @@ mod tests {
                 sign: CoulombModel::Tanh { velocity_scale: eps },
                 ..Friction::default()
             };
-            // Around the threshold 20 ε (base 1) and elsewhere.
+            // Around the threshold (≈ 20 ε) and elsewhere.
             let t = tanh_saturation_speed(eps);
-            let v = if base == 1.0 { t } else { base * 20.0 * eps };
+            let v = if at_threshold { t } else { base * 20.0 * eps };
             let v = sign * f64::from_bits((v.to_bits() as i64 + ulps).max(0) as u64);
             let qd = [v, -0.7 * v];
             let (got, want) = (f.torque_saturating(qd, t), f.torque(qd));
