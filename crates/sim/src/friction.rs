@@ -238,12 +238,12 @@ impl Friction {
     pub(crate) fn torque_saturating(&self, qd: Vec2<f64>, saturation_speed: f64) -> Vec2<f64> {
         let joint = |j: usize| {
             let v = qd[j];
-            let sign = if v.abs() >= saturation_speed {
-                1.0_f64.copysign(v)
+            // level ≥ 0 finite: level · (±1) is ±level exactly, −0 included.
+            if v.abs() >= saturation_speed {
+                self.level(j, v).copysign(v)
             } else {
-                self.sign.sign(v)
-            };
-            self.level(j, v) * sign
+                self.level(j, v) * self.sign.sign(v)
+            }
         };
         [joint(0), joint(1)]
     }

@@ -116,9 +116,8 @@ impl MetricsCollector {
         self.push_with_norm(t, err, err[0].hypot(err[1]), tau);
     }
 
-    /// [`push`](Self::push) with e = ‖p_d − p‖ (m) already computed by the caller as
-    /// `err[0].hypot(err[1])` (the simulator's error-bound check has it), so the same bits
-    /// without a second `hypot`.
+    /// [`push`](Self::push) with e = ‖p_d − p‖ (m) already computed by the caller (the
+    /// simulator's error-bound check has it, as √(Δx² + Δy²)), so no second norm.
     pub fn push_with_norm(&mut self, t: f64, err: Vec2<f64>, error_m: f64, tau: Vec2<f64>) {
         self.whole.push(err, error_m, tau);
         if self.in_excl_window(t) {

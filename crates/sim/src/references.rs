@@ -30,11 +30,25 @@ pub(crate) fn sample_references<T: Trajectory + ?Sized>(
 ) -> Result<Vec<TaskReference<f64>>> {
     let r_min = (arm.l1 - arm.l2).abs() + margin_m;
     let r_max = arm.l1 + arm.l2 - margin_m;
+    // ‖p_d‖² well inside [r_min², r_max²] (by 10⁻⁹ relative, far beyond the few ulp between
+    // √(x² + y²) and `hypot`) passes without `hypot`; near a bound the test is `hypot`'s.
+    let (lo2, hi2) = (
+        (r_min * (1.0 + 1e-9)).powi(2),
+        if r_max > 0.0 {
+            (r_max * (1.0 - 1e-9)).powi(2)
+        } else {
+            -1.0
+        },
+    );
     let check = |t: f64, r: &TaskReference<f64>| -> Result<()> {
         for (what, v) in [("position", r.p), ("velocity", r.v), ("acceleration", r.a)] {
             if !(v[0].is_finite() && v[1].is_finite()) {
                 return Err(SimError::NonFiniteReference { t, what });
             }
+        }
+        let r2 = r.p[0] * r.p[0] + r.p[1] * r.p[1];
+        if r2 >= lo2 && r2 <= hi2 {
+            return Ok(());
         }
         let radius = r.p[0].hypot(r.p[1]);
         if !(radius >= r_min && radius <= r_max) {
@@ -86,5 +100,18 @@ mod tests {
         let got = sample_references(&c, &arm, 0.01, 1000.0, 2000).unwrap_err();
         let want = check_trajectory(&c, &arm, 0.01, 1e-3, 2.0).unwrap_err();
         assert_eq!(got.to_string(), want.to_string());
+    }
+
+    #[test]
+    fn at_the_bound_the_test_is_check_trajectorys() {
+        let arm = ArmParams::table1();
+        let r_max = arm.l1 + arm.l2 - 0.01;
+        for ulps in -3_i64..=3 {
+            let radius = f64::from_bits((r_max.to_bits() as i64 + ulps) as u64);
+            let c = Circle::new([0.0, 0.0], radius, 1.0, 0.3, 1.0).unwrap();
+            let got = sample_references(&c, &arm, 0.01, 1000.0, 1000).map(|_| ());
+            let want = check_trajectory(&c, &arm, 0.01, 1e-3, 1.0);
+            assert_eq!(format!("{got:?}"), format!("{want:?}"), "{ulps}");
+        }
     }
 }

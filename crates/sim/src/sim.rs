@@ -308,7 +308,10 @@ impl Simulator {
         // p and ṗ = J q̇ from one evaluation of the sines and cosines.
         let (p, jacobian) = arm.forward_kinematics_and_jacobian(state.q);
         let p_dot = jacobian.mul_vec(state.qd);
-        let error_m = (reference.p[0] - p[0]).hypot(reference.p[1] - p[1]);
+        // e = √(Δx² + Δy²), within an ulp of `hypot` without its scaling (performance,
+        // issue 12): p and p_d lie within l1 + l2 of the origin, so nothing overflows.
+        let (dx, dy) = (reference.p[0] - p[0], reference.p[1] - p[1]);
+        let error_m = (dx * dx + dy * dy).sqrt();
         if error_m.is_nan() || error_m > self.config.error_bound_m {
             return Err(SimError::ErrorBound {
                 t,
