@@ -173,7 +173,8 @@ impl Plant {
         tau: Vec2<f64>,
         dt: f64,
     ) -> Result<JointState<f64>> {
-        self.rk4_step_from(s, tau, dt, Pivot::at(s.q[1]))
+        let (next, _) = self.rk4_step_from(s, tau, dt, Pivot::at(s.q[1]), 0.0)?;
+        Ok(next)
     }
 
     /// `steps` RK4 steps of length `dt` (s), step i under the torque `torque()` returns for it
@@ -182,7 +183,8 @@ impl Plant {
     /// `sin_cos` of the first step's q2 (the pivot; |δ| ≤ (i + 1) dt |q̇2| for step i, a
     /// new pivot at a step's start once |δ| there exceeds half the Taylor range), so that a
     /// control period of 10 steps runs one `sin_cos`, beside the controller's step, instead
-    /// of one per step.
+    /// of one per step; and a step's start δ is carried from the step before unrounded (see
+    /// `rk4_step_from`), not recomputed from the rounded q2.
     ///
     /// # Errors
     /// As [`rk4_step`](Self::rk4_step), at the first failing step.
@@ -195,17 +197,28 @@ impl Plant {
     ) -> Result<JointState<f64>> {
         let mut state = *s;
         let mut pivot = Pivot::at(state.q[1]);
+        let mut delta = 0.0_f64;
         for _ in 0..steps {
             // NaN: no new pivot; rk4_step_from reports the non-finite state.
-            if (state.q[1] - pivot.q2()).abs() > REPIVOT_DELTA {
+            if delta.abs() > REPIVOT_DELTA {
                 pivot = Pivot::at(state.q[1]);
+                delta = 0.0;
             }
-            state = self.rk4_step_from(&state, torque(), dt, pivot)?;
+            (state, delta) = self.rk4_step_from(&state, torque(), dt, pivot, delta)?;
         }
         Ok(state)
     }
 
-    /// One RK4 step whose stage angles q2 + δ take their sine and cosine from `pivot`.
+    /// One RK4 step whose stage angles q2 + δ take their sine and cosine from `pivot`, `d0`
+    /// being the start's δ (s.q2 − pivot up to rounding; +0: the pivot's own pair). Returns
+    /// the next state and its δ.
+    ///
+    /// Performance (issue 12): each δ is written so that the previous stage's q̈2 enters by
+    /// one product and one sum, e.g. δ₃ = (d0 + h/2 q̇2) + (h/2)² k₁ instead of
+    /// d0 + h/2 (q̇2 + h/2 k₁), and the next step's δ = (d0 + h/6 (k₁ᵥ + 2 v₂ + 2 v₃ + q̇2)) +
+    /// (h/6 · h) k₃ instead of fl(q2 + h/6 (…)) − pivot: the same angle to rounding (a few ulp
+    /// of δ, |δ| < 2⁻⁷), with fewer operations between one stage's q̈ and the next stages'
+    /// sine and cosine.
     #[inline(always)]
     fn rk4_step_from(
         &self,
@@ -213,27 +226,28 @@ impl Plant {
         tau: Vec2<f64>,
         dt: f64,
         pivot: Pivot,
-    ) -> Result<JointState<f64>> {
+        d0: f64,
+    ) -> Result<(JointState<f64>, f64)> {
         if !all_finite(&[s.q, s.qd, tau]) {
             self.acceleration(s.q, s.qd, tau)?;
         }
         let frictionless = self.friction.is_zero();
         let add = |a: Vec2<f64>, b: Vec2<f64>, h: f64| [a[0] + h * b[0], a[1] + h * b[1]];
         let half = 0.5 * dt;
-        // δ of the step's start from the pivot: exact when both are within a factor 2 of each
-        // other (Sterbenz), +0 for rk4_step.
-        let d0 = s.q[1] - pivot.q2();
+        let w = s.qd[1];
         let sc0 = pivot.sin_cos_at(d0);
-        // Stage i sits at q2 + δ_i, δ_i = h_i · q̇2 of the stage before.
-        let at = |h: f64, v: Vec2<f64>| pivot.sin_cos_at(d0 + h * v[1]);
         let k1v = s.qd;
         let k1a = self.stage(sc0, s.qd, tau, frictionless);
+        // Stage i sits at q2 + h_i · (q̇2 of stage i − 1): δ₂, δ₃, δ₄.
+        let d2 = d0 + half * w;
+        let d3 = d2 + (half * half) * k1a[1];
         let (q2, v2) = (add(s.q, k1v, half), add(s.qd, k1a, half));
-        let k2a = self.stage(at(half, k1v), v2, tau, frictionless);
+        let k2a = self.stage(pivot.sin_cos_at(d2), v2, tau, frictionless);
+        let d4 = (d0 + dt * w) + (dt * half) * k2a[1];
         let (q3, v3) = (add(s.q, v2, half), add(s.qd, k2a, half));
-        let k3a = self.stage(at(half, v2), v3, tau, frictionless);
+        let k3a = self.stage(pivot.sin_cos_at(d3), v3, tau, frictionless);
         let (q4, v4) = (add(s.q, v3, dt), add(s.qd, k3a, dt));
-        let k4a = self.stage(at(dt, v3), v4, tau, frictionless);
+        let k4a = self.stage(pivot.sin_cos_at(d4), v4, tau, frictionless);
         if !all_finite(&[q2, v2, q3, v3, q4, v4]) {
             for (q, v) in [(q2, v2), (q3, v3), (q4, v4)] {
                 self.acceleration(q, v, tau)?;
@@ -246,10 +260,12 @@ impl Plant {
                 x[1] + h6 * (a[1] + 2.0 * b[1] + 2.0 * c[1] + d[1]),
             ]
         };
-        Ok(JointState {
+        let d_next = (d0 + h6 * (k1v[1] + 2.0 * v2[1] + 2.0 * v3[1] + w)) + (h6 * dt) * k3a[1];
+        let next = JointState {
             q: comb(s.q, k1v, v2, v3, v4),
             qd: comb(s.qd, k1a, k2a, k3a, k4a),
-        })
+        };
+        Ok((next, d_next))
     }
 }
 

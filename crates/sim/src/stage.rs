@@ -66,12 +66,6 @@ impl Pivot {
         }
     }
 
-    /// The pivot's angle q2, rad.
-    #[inline(always)]
-    pub(crate) fn q2(&self) -> f64 {
-        self.q2
-    }
-
     /// (sin(q2 + δ), cos(q2 + δ)): the pivot's own pair for δ = +0 exactly, the Taylor
     /// polynomials for |δ| ≤ [`TAYLOR_MAX_DELTA`], else `sin_cos` of fl(q2 + δ) (also for a
     /// NaN δ: the NaN propagates). δ enters unrounded: the pair is that of the exact q2 + δ,
