@@ -49,8 +49,8 @@ fn rk4_step(c: &mut Criterion) {
                 .unwrap();
         })
     });
-    // Ten steps as a control period runs them (`Plant::rk4_steps`: one `sin_cos` for the ten
-    // steps; a `Simulator` run also carries it from period to period).
+    // Ten steps as a control period runs them (`Plant::rk4_steps`: from the second step on,
+    // the stages take their sines and cosines from the step before's `sin_cos`).
     g.bench_function("rk4_steps_x10", |b| {
         let mut s = start;
         let mut n = 0_u32;

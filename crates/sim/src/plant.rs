@@ -62,24 +62,6 @@ impl PlantScales {
     }
 }
 
-/// The stage pivot and the state's δ from it (rad), carried by a run from one control
-/// period to the next ([`Plant::rk4_steps_carried`]).
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct StageCarry {
-    pivot: Pivot,
-    delta: f64,
-}
-
-impl StageCarry {
-    /// A pivot at q2 (rad; one `sin_cos`), δ = +0.
-    pub(crate) fn at(q2: f64) -> Self {
-        StageCarry {
-            pivot: Pivot::at(q2),
-            delta: 0.0,
-        }
-    }
-}
-
 /// The simulated arm.
 ///
 /// q̈ = B⁻¹ (τ_a − C q̇ − F q̇ − τ_c(q̇)) with B, C, F from Eq. 4, 5, 7 of the plant's
@@ -200,8 +182,8 @@ impl Plant {
     /// same arithmetic except that every step takes its stages' sines and cosines from one
     /// `sin_cos` of the first step's q2 (the pivot; |δ| ≤ (i + 1) dt |q̇2| for step i, a
     /// new pivot at a step's start once |δ| there exceeds half the Taylor range), so that a
-    /// control period of 10 steps runs one `sin_cos` instead of one per step (a
-    /// [`Simulator`](crate::Simulator) run carries the pivot from period to period); and a step's start δ is carried from the step before unrounded (see
+    /// control period of 10 steps runs one `sin_cos`, beside the controller's step, instead
+    /// of one per step; and a step's start δ is carried from the step before unrounded (see
     /// `rk4_step_from`), not recomputed from the rounded q2.
     ///
     /// # Errors
@@ -211,30 +193,18 @@ impl Plant {
         s: &JointState<f64>,
         steps: usize,
         dt: f64,
-        torque: impl FnMut() -> Vec2<f64>,
-    ) -> Result<JointState<f64>> {
-        self.rk4_steps_carried(s, steps, dt, torque, &mut StageCarry::at(s.q[1]))
-    }
-
-    /// [`rk4_steps`](Self::rk4_steps) from `carry`'s pivot and δ (those of `s`, left by the
-    /// previous call of the run), updated for the returned state: a run takes a new
-    /// `sin_cos` only when |δ| exceeds half the Taylor range, not once per control period.
-    pub(crate) fn rk4_steps_carried(
-        &self,
-        s: &JointState<f64>,
-        steps: usize,
-        dt: f64,
         mut torque: impl FnMut() -> Vec2<f64>,
-        carry: &mut StageCarry,
     ) -> Result<JointState<f64>> {
         let mut state = *s;
+        let mut pivot = Pivot::at(state.q[1]);
+        let mut delta = 0.0_f64;
         for _ in 0..steps {
             // NaN: no new pivot; rk4_step_from reports the non-finite state.
-            if carry.delta.abs() > REPIVOT_DELTA {
-                *carry = StageCarry::at(state.q[1]);
+            if delta.abs() > REPIVOT_DELTA {
+                pivot = Pivot::at(state.q[1]);
+                delta = 0.0;
             }
-            (state, carry.delta) =
-                self.rk4_step_from(&state, torque(), dt, carry.pivot, carry.delta)?;
+            (state, delta) = self.rk4_step_from(&state, torque(), dt, pivot, delta)?;
         }
         Ok(state)
     }
@@ -324,51 +294,4 @@ impl Plant {
 #[inline]
 fn all_finite(vs: &[Vec2<f64>]) -> bool {
     vs.iter().flatten().fold(true, |ok, v| ok & v.is_finite())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A run's carried pivot against a fresh pivot per control period: the same steps up to
-    /// rounding (the stage angles differ by a few ulp of δ).
-    #[test]
-    fn carried_pivot_matches_a_pivot_per_period() {
-        let plant = Plant::new(ArmParams::table1()).unwrap();
-        let start = JointState {
-            q: [-0.501598, 1.352261],
-            qd: [0.0, 0.0],
-        };
-        let (mut a, mut b) = (start, start);
-        let mut carry = StageCarry::at(start.q[1]);
-        let mut repivots = 0;
-        for k in 0..2000 {
-            let tau = [
-                20.0 * (k as f64 * 1e-3).sin(),
-                8.0 * (k as f64 * 2e-3).cos(),
-            ];
-            a = plant.rk4_steps(&a, 10, 1e-4, || tau).unwrap();
-            let before = carry.pivot.sin_cos_at(0.0);
-            b = plant
-                .rk4_steps_carried(&b, 10, 1e-4, || tau, &mut carry)
-                .unwrap();
-            repivots += usize::from(carry.pivot.sin_cos_at(0.0) != before);
-        }
-        assert!(repivots > 10 && repivots < 2000, "{repivots} new pivots");
-        for j in 0..2 {
-            let (dq, dv) = ((a.q[j] - b.q[j]).abs(), (a.qd[j] - b.qd[j]).abs());
-            assert!(
-                dq <= 1e-12 * a.q[j].abs().max(1.0),
-                "q{j}: {} vs {}",
-                a.q[j],
-                b.q[j]
-            );
-            assert!(
-                dv <= 1e-10 * a.qd[j].abs().max(1.0),
-                "qd{j}: {} vs {}",
-                a.qd[j],
-                b.qd[j]
-            );
-        }
-    }
 }

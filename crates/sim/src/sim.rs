@@ -6,7 +6,7 @@ use fuzzymap_control::{Controller, JointState, TaskReference};
 use crate::error::{Result, SimError};
 use crate::metrics::{Metrics, MetricsCollector};
 use crate::observer::{Observer, Sample};
-use crate::plant::{Plant, StageCarry};
+use crate::plant::Plant;
 use crate::references::sample_references;
 use crate::sensor::{Sensor, SensorConfig};
 use crate::trajectory::{sample_count, Trajectory};
@@ -252,7 +252,6 @@ impl Simulator {
         let dt = ts / cfg.substeps as f64;
         let mut t = 0.0;
         let mut actuator = self.plant.actuator();
-        let mut carry = StageCarry::at(state.q[1]);
         for (k, &reference) in references.iter().enumerate() {
             t = k as f64 / cfg.control_rate_hz;
             let sample = self.sample(k, t, &state, controller, reference, &mut sensor)?;
@@ -270,7 +269,7 @@ impl Simulator {
                 let torque = || actuator.advance(sample.tau, dt);
                 state = self
                     .plant
-                    .rk4_steps_carried(&state, cfg.substeps, dt, torque, &mut carry)
+                    .rk4_steps(&state, cfg.substeps, dt, torque)
                     .map_err(|_| SimError::NonFiniteState {
                         t,
                         what: "RK4 stage",

@@ -3,11 +3,11 @@
 //!
 //! Two changes, each a rounding-level difference from [`Arm::forward_dynamics`]:
 //!
-//! * **One `sin_cos` per RK4 step, or per control period, or fewer.** B and C depend on q2 only. The
+//! * **One `sin_cos` per RK4 step, or per control period.** B and C depend on q2 only. The
 //!   stages sit at q2 + δ, δ a few h·q̇2 from the step's start (|δ| ≤ dt |q̇2| ≤ 5·10⁻³ rad for
-//!   dt = 10⁻⁴ s and 50 rad/s), or from the pivot `Plant::rk4_steps` takes at a control
-//!   period's first step, or that a run carries across periods (a new pivot once |δ| at a
-//!   step's start exceeds half of [`TAYLOR_MAX_DELTA`]), so from
+//!   dt = 10⁻⁴ s and 50 rad/s), or from the control period's first step in
+//!   `Plant::rk4_steps` (which takes a new pivot once |δ| at a step's start exceeds half of
+//!   [`TAYLOR_MAX_DELTA`]), so from
 //!   (sin q2, cos q2) of a nearby [`Pivot`] each stage's pair is the Taylor polynomial of
 //!   degree 6 of sin and cos about q2 (the angle-addition formulas with the series of sin δ
 //!   and cos δ, multiplied out), evaluated by Estrin's scheme. Beyond [`TAYLOR_MAX_DELTA`]
