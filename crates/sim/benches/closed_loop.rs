@@ -49,8 +49,8 @@ fn rk4_step(c: &mut Criterion) {
                 .unwrap();
         })
     });
-    // Ten steps as a control period runs them (`Plant::rk4_steps`: from the second step on,
-    // the stages take their sines and cosines from the step before's `sin_cos`).
+    // Ten steps as a control period runs them (`Plant::rk4_steps`: one `sin_cos`, at the first
+    // step's q2, for the stages of all ten).
     g.bench_function("rk4_steps_x10", |b| {
         let mut s = start;
         let mut n = 0_u32;
