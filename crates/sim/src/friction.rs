@@ -46,7 +46,7 @@ impl CoulombModel {
     #[inline]
     pub fn sign(&self, qd: f64) -> f64 {
         match *self {
-            CoulombModel::Tanh { velocity_scale } => saturating_tanh(qd / velocity_scale),
+            CoulombModel::Tanh { velocity_scale } => saturating_tanh_of_ratio(qd, velocity_scale),
             CoulombModel::Sign => {
                 if qd > 0.0 {
                     1.0
@@ -68,15 +68,42 @@ pub(crate) const TANH_SATURATION: f64 = 20.0;
 /// 2⁻¹⁰⁷⁴; 745.2 has a margin).
 pub(crate) const GAUSSIAN_UNDERFLOW: f64 = 745.2;
 
-/// tanh x, with ±1 for |x| ≥ [`TANH_SATURATION`] without calling libm (the same bits: the
-/// Coulomb term of a joint that moves faster than 20 ε is F · sgn q̇ exactly).
+/// tanh(q̇/ε) for ε > 0, with ±1 for |q̇/ε| ≥ [`TANH_SATURATION`] without calling libm (the
+/// same bits: the Coulomb term of a joint that moves faster than 20 ε is F · sgn q̇ exactly),
+/// the saturated value signed by q̇ itself (the quotient has q̇'s sign: ε > 0). Performance (issue 12):
+/// the branch on |q̇/ε| is predicted, so in saturation the Coulomb term waits for q̇ only,
+/// not for the division, which leaves the RK4 stages' velocity chain.
 #[inline]
-pub(crate) fn saturating_tanh(x: f64) -> f64 {
+pub(crate) fn saturating_tanh_of_ratio(qd: f64, velocity_scale: f64) -> f64 {
+    let x = qd / velocity_scale;
     if x.abs() >= TANH_SATURATION {
-        1.0_f64.copysign(x)
+        1.0_f64.copysign(qd)
     } else {
         x.tanh()
     }
+}
+
+/// The smallest v > 0 with fl(v/ε) ≥ [`TANH_SATURATION`] (ε > 0): fl(q̇/ε) is odd and
+/// monotonic in q̇, so |q̇| ≥ v exactly when [`saturating_tanh_of_ratio`] returns ±1 without
+/// libm. Found by stepping ulps from fl(20 ε); ∞ (never saturate by speed) if ε is not a
+/// finite positive number or the boundary is not within 64 ulps.
+pub(crate) fn tanh_saturation_speed(velocity_scale: f64) -> f64 {
+    let saturates = |v: f64| v / velocity_scale >= TANH_SATURATION;
+    let mut v = TANH_SATURATION * velocity_scale;
+    if !(velocity_scale > 0.0 && v.is_finite() && v > 0.0) {
+        return f64::INFINITY;
+    }
+    for _ in 0..64 {
+        let down = f64::from_bits(v.to_bits() - 1);
+        if !saturates(v) {
+            v = f64::from_bits(v.to_bits() + 1);
+        } else if saturates(down) {
+            v = down;
+        } else {
+            return v;
+        }
+    }
+    f64::INFINITY
 }
 
 /// e^{−x²}, with +0 for x² > [`GAUSSIAN_UNDERFLOW`] without calling libm (the same bits: the
@@ -188,14 +215,46 @@ impl Friction {
     /// F_c · sgn_ε(q̇).
     #[inline]
     pub fn joint(&self, j: usize, qd: f64) -> f64 {
+        self.level(j, qd) * self.sign.sign(qd)
+    }
+
+    /// F_c + (F_s − F_c) e^{−(q̇/v_s)²} of joint j, N m (F_c when F_s = F_c).
+    #[inline]
+    fn level(&self, j: usize, qd: f64) -> f64 {
         let (fc, fs) = (self.coulomb_nm[j], self.static_nm[j]);
-        let level = if fs > fc {
+        if fs > fc {
             let x = qd / self.stribeck_velocity_rad_s[j];
             fc + (fs - fc) * gaussian(x)
         } else {
             fc
+        }
+    }
+
+    /// [`torque`](Self::torque), bit for bit, given `saturation_speed` =
+    /// [`tanh_saturation_speed`] of the tanh model's ε (∞ for the sign model): a joint at
+    /// |q̇| ≥ it has sgn_ε(q̇) = ±1 (the sign of q̇) without the division q̇/ε, which leaves
+    /// the RK4 stages' velocity chain (performance, issue 12).
+    #[inline]
+    pub(crate) fn torque_saturating(&self, qd: Vec2<f64>, saturation_speed: f64) -> Vec2<f64> {
+        let joint = |j: usize| {
+            let v = qd[j];
+            // level ≥ 0 finite: level · (±1) is ±level exactly, −0 included.
+            if v.abs() >= saturation_speed {
+                self.level(j, v).copysign(v)
+            } else {
+                self.level(j, v) * self.sign.sign(v)
+            }
         };
-        level * self.sign.sign(qd)
+        [joint(0), joint(1)]
+    }
+
+    /// The speed (rad/s) at and above which this model's sgn_ε is ±1 exactly:
+    /// [`tanh_saturation_speed`] of ε for the tanh model, ∞ for the sign model.
+    pub(crate) fn saturation_speed(&self) -> f64 {
+        match self.sign {
+            CoulombModel::Tanh { velocity_scale } => tanh_saturation_speed(velocity_scale),
+            CoulombModel::Sign => f64::INFINITY,
+        }
     }
 
     /// The Coulomb + Stribeck torque of both joints, N m.
@@ -323,24 +382,84 @@ mod tests {
 
     #[test]
     fn saturating_tanh_is_libm_tanh_on_both_sides_of_the_threshold() {
-        for t in [
-            TANH_SATURATION,
-            19.0,
-            19.5,
-            21.0,
-            22.0,
-            25.0,
-            1e3,
-            f64::INFINITY,
-        ] {
-            for x in around(t).into_iter().chain(around(-t)) {
-                assert_eq!(saturating_tanh(x).to_bits(), x.tanh().to_bits(), "{x}");
+        for eps in [1e-3, 1.0, 0.37, 3e-7] {
+            for t in [
+                TANH_SATURATION,
+                19.0,
+                19.5,
+                21.0,
+                22.0,
+                25.0,
+                1e3,
+                f64::INFINITY,
+            ] {
+                for x in around(t * eps).into_iter().chain(around(-t * eps)) {
+                    let want = (x / eps).tanh();
+                    let got = saturating_tanh_of_ratio(x, eps);
+                    assert_eq!(got.to_bits(), want.to_bits(), "{x} / {eps}");
+                }
             }
+            let got = saturating_tanh_of_ratio(-0.0, eps);
+            assert_eq!(got.to_bits(), (-0.0_f64).to_bits());
+            assert!(saturating_tanh_of_ratio(f64::NAN, eps).is_nan());
         }
-        assert_eq!(saturating_tanh(-0.0).to_bits(), (-0.0_f64).to_bits());
-        assert!(saturating_tanh(f64::NAN).is_nan());
         // The threshold is not vacuous: below ≈ 19 libm's tanh is not 1.
         assert!(18.0_f64.tanh() < 1.0);
+    }
+
+    #[test]
+    fn the_saturation_speed_is_the_first_float_that_saturates() {
+        for eps in [1e-3, 1.0, 0.37, 3e-7, 1e-2, 0.1, 7.3e-4] {
+            let v = tanh_saturation_speed(eps);
+            let down = f64::from_bits(v.to_bits() - 1);
+            assert!(
+                v / eps >= TANH_SATURATION && down / eps < TANH_SATURATION,
+                "{eps}"
+            );
+        }
+        assert!(tanh_saturation_speed(f64::MAX).is_infinite());
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn torque_saturating_is_torque_bit_for_bit(
+            ulps in -4_i64..4,
+            base in proptest::sample::select(vec![0.0, 0.5, 2.0, 30.0]),
+            at_threshold in proptest::bool::ANY,
+            sign in proptest::sample::select(vec![1.0, -1.0]),
+            eps in proptest::sample::select(vec![1e-3, 0.37, 1e-2]),
+            fc in 0.0..2.0_f64,
+            stribeck in proptest::bool::ANY,
+        ) {
+            let f = Friction {
+                coulomb_nm: [fc, 0.5 * fc],
+                static_nm: if stribeck { [1.5 * fc, fc] } else { [fc, 0.5 * fc] },
+                sign: CoulombModel::Tanh { velocity_scale: eps },
+                ..Friction::default()
+            };
+            // Around the threshold (≈ 20 ε) and elsewhere.
+            let t = tanh_saturation_speed(eps);
+            let v = if at_threshold { t } else { base * 20.0 * eps };
+            let v = sign * f64::from_bits((v.to_bits() as i64 + ulps).max(0) as u64);
+            let qd = [v, -0.7 * v];
+            let (got, want) = (f.torque_saturating(qd, t), f.torque(qd));
+            for j in 0..2 {
+                proptest::prop_assert_eq!(got[j].to_bits(), want[j].to_bits(), "{} {}", v, j);
+            }
+            let sign_model = Friction { sign: CoulombModel::Sign, ..f };
+            let got = sign_model.torque_saturating(qd, sign_model.saturation_speed());
+            let want = sign_model.torque(qd);
+            proptest::prop_assert_eq!(got[0].to_bits(), want[0].to_bits());
+        }
+
+        #[test]
+        fn saturating_tanh_of_ratio_is_libm_tanh_bit_for_bit(
+            qd in -50.0..50.0_f64,
+            eps in 1e-6..1.0_f64,
+        ) {
+            let want = (qd / eps).tanh();
+            proptest::prop_assert_eq!(saturating_tanh_of_ratio(qd, eps).to_bits(), want.to_bits());
+        }
     }
 
     #[test]
