@@ -108,17 +108,19 @@ fn step<C: Controller<f32, N, N>, const N: usize>(
 pub fn run_nd<C: Controller<f32, N, N>, const N: usize>(
     name: &str,
     samples: &[NdSample<N>],
-    controller: Option<C>,
+    mut controller: Option<C>,
 ) -> ! {
     // SAFETY: called once, first thing in `main`; paints only below the current stack pointer.
     unsafe { stack::paint() };
     host::line(&[b"firmware ", name.as_bytes()]);
-    let Some(mut controller) = controller else {
+    // Used where the caller built it: moving it out of the Option copied the whole law (its
+    // maps' slot tables, ~3 KB for PD+FMT) into this frame on the Cortex-M0.
+    let Some(controller) = controller.as_mut() else {
         host::fail(b"error building the controller")
     };
     for (k, sample) in samples.iter().enumerate() {
         fuzzymap_step_begin();
-        let tau = step(&mut controller, sample);
+        let tau = step(controller, sample);
         fuzzymap_step_end();
         match tau {
             Ok(tau) => torque(k, &tau),
