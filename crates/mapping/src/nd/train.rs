@@ -17,8 +17,8 @@ use crate::nd::model::{NdExact, NdModel, NdTask};
 use crate::nd::structure::{base_rotation, check_structured_inputs};
 
 /// Relative tolerance under which an element counts as not varying with a joint (or with a
-/// move of angle between two joints, [`crate::nd::dependence`]): changes at most this times
-/// the largest |element| of its matrix over the training grid.
+/// move of angle between two joints, tried at states of the training box): changes at most
+/// this times the largest |element| of its matrix over the training grid.
 pub const DEPENDENCE_TOLERANCE: f64 = 1e-9;
 
 /// Watches the training of an n-joint map set (no-op defaults; implemented for `()`). Maps
