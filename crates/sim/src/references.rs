@@ -9,8 +9,8 @@
 use fuzzymap_arm::ArmParams;
 use fuzzymap_control::TaskReference;
 
-use crate::error::{Result, SimError};
-use crate::trajectory::Trajectory;
+use crate::error::Result;
+use crate::trajectory::{check_finite, check_radius, Trajectory};
 
 /// p_d (m), ṗ_d (m/s), p̈_d (m/s²) at t_k = k / `rate_hz`, k = 0 … `n`, the times of a run.
 ///
@@ -41,27 +41,12 @@ pub(crate) fn sample_references<T: Trajectory + ?Sized>(
         },
     );
     let check = |t: f64, r: &TaskReference<f64>| -> Result<()> {
-        for (what, v) in [("position", r.p), ("velocity", r.v), ("acceleration", r.a)] {
-            if !(v[0].is_finite() && v[1].is_finite()) {
-                return Err(SimError::NonFiniteReference { t, what });
-            }
-        }
+        check_finite(t, r)?;
         let r2 = r.p[0] * r.p[0] + r.p[1] * r.p[1];
         if r2 >= lo2 && r2 <= hi2 {
             return Ok(());
         }
-        let radius = r.p[0].hypot(r.p[1]);
-        if !(radius >= r_min && radius <= r_max) {
-            return Err(SimError::Unreachable {
-                t,
-                x: r.p[0],
-                y: r.p[1],
-                radius,
-                r_min,
-                r_max,
-            });
-        }
-        Ok(())
+        check_radius(t, r, r_min, r_max)
     };
     let mut refs = Vec::with_capacity(n + 1);
     for k in 0..=n {

@@ -369,22 +369,40 @@ pub fn check_trajectory<T: Trajectory + ?Sized>(
     let after_jumps = trajectory.jump_times().into_iter().map(|t| t + 1e-9);
     for t in (0..=n).map(|k| k as f64 * period).chain(after_jumps) {
         let r = trajectory.reference(t);
-        for (what, v) in [("position", r.p), ("velocity", r.v), ("acceleration", r.a)] {
-            if !(v[0].is_finite() && v[1].is_finite()) {
-                return Err(SimError::NonFiniteReference { t, what });
-            }
+        check_finite(t, &r)?;
+        check_radius(t, &r, r_min, r_max)?;
+    }
+    Ok(())
+}
+
+/// p_d, ṗ_d and p̈_d at time `t` (s) all finite.
+///
+/// # Errors
+/// [`SimError::NonFiniteReference`] naming `t` and the first non-finite quantity.
+pub(crate) fn check_finite(t: f64, r: &TaskReference<f64>) -> Result<()> {
+    for (what, v) in [("position", r.p), ("velocity", r.v), ("acceleration", r.a)] {
+        if !(v[0].is_finite() && v[1].is_finite()) {
+            return Err(SimError::NonFiniteReference { t, what });
         }
-        let radius = r.p[0].hypot(r.p[1]);
-        if !(radius >= r_min && radius <= r_max) {
-            return Err(SimError::Unreachable {
-                t,
-                x: r.p[0],
-                y: r.p[1],
-                radius,
-                r_min,
-                r_max,
-            });
-        }
+    }
+    Ok(())
+}
+
+/// `r_min` ≤ ‖p_d‖ ≤ `r_max` (m) at time `t` (s), ‖p_d‖ by `hypot`.
+///
+/// # Errors
+/// [`SimError::Unreachable`] with the point, its radius and the bounds.
+pub(crate) fn check_radius(t: f64, r: &TaskReference<f64>, r_min: f64, r_max: f64) -> Result<()> {
+    let radius = r.p[0].hypot(r.p[1]);
+    if !(radius >= r_min && radius <= r_max) {
+        return Err(SimError::Unreachable {
+            t,
+            x: r.p[0],
+            y: r.p[1],
+            radius,
+            r_min,
+            r_max,
+        });
     }
     Ok(())
 }
