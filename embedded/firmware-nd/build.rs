@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 const GEN_VAR: &str = "FUZZYMAP_EMBEDDED_GEN";
-const EXPERIMENTS: [&str; 3] = ["planar3", "ur5_position", "so100_position"];
+const EXPERIMENTS: [&str; 4] = ["planar3", "ur5_position", "so100_position", "ur5_pose"];
 
 fn main() -> ExitCode {
     match run() {

@@ -22,6 +22,7 @@ fn arm_label(key: &str) -> &str {
     match key {
         "planar3" => "planar3 (x, y, φ)",
         "ur5_position" => "UR5 position, wrist locked",
+        "ur5_pose" => "UR5 pose (position and rotation vector)",
         "so100_position" => "SO-100 position, wrist locked",
         other => other,
     }
@@ -105,7 +106,7 @@ pub fn render_nd(r: &EmbeddedReport) -> String {
     }
     s.push_str(
         "## The n-joint laws (issue 14)\n\n`fuzzymap_control::nd` on \
-         `TaskChain<f32, 3, 3>`, the chain built on target from generated literals \
+         `TaskChain<f32, N, N>` (N = 3 or 6), the chain built on target from generated literals \
          (`gen/chain_<experiment>.rs`); \"cycles maps\" is PD+FMT's map evaluation, \"rest\" \
          everything else of the step.\n\n",
     );
@@ -157,7 +158,7 @@ pub fn per_arm(r: &EmbeddedReport) -> String {
     let mut s = String::from(
         "Mean cycles per step on the cores (`cargo run -p xtask -- embedded --out target/embedded`, \
          f32 in QEMU, cycles from the TRM timing table; the SCARA's PD+FMT is its structured \
-         setup, the 3-joint arms' PD+FMT the maps `reproduce` trains; PD+MBT and the full law \
+         setup, the URDF arms' PD+FMT the maps `reproduce` trains; PD+MBT and the full law \
          with the exact g(q) where gravity acts, PD+FMT with a mapped ĝ(q) there):\n\n\
          | arm | joints | M4F PD / PD+MBT / PD+FMT / full | M4F PD+FMT / PD+MBT | M0 PD / PD+MBT / PD+FMT / full | M0 PD+FMT / PD+MBT |\n\
          |---|---:|---|---:|---|---:|\n",
@@ -180,47 +181,126 @@ pub fn per_arm(r: &EmbeddedReport) -> String {
     s
 }
 
-/// "Is PD+FMT cheaper than PD+MBT on each core, and how does that change from 2 to 3
-/// joints?", from the ratios (joints, [M4F, M0]).
+/// The number of joints in words, for the verdict.
+fn joints_word(j: usize) -> String {
+    match j {
+        2 => "two".into(),
+        3 => "three".into(),
+        6 => "six".into(),
+        j => j.to_string(),
+    }
+}
+
+/// "x.xx×" for one ratio, "lo–hi×" for several.
+fn span(v: &[f64]) -> String {
+    let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = v.iter().copied().fold(0.0, f64::max);
+    if v.len() == 1 {
+        format!("{lo:.2}×")
+    } else {
+        format!("{lo:.2}–{hi:.2}×")
+    }
+}
+
+/// "cheaper on all 3 three-joint arms (…)" and the like, for the ratios of one joint count.
+fn on_arms(j: usize, v: &[f64]) -> String {
+    let word = joints_word(j);
+    let cheaper = v.iter().filter(|&&x| x < 1.0).count();
+    let what = match (cheaper, v.len()) {
+        (0, 1) => format!("not cheaper on the {word}-joint arm"),
+        (_, 1) => format!("cheaper on the {word}-joint arm"),
+        (0, n) => format!("not cheaper on any of the {n} {word}-joint arms"),
+        (c, n) if c == n => format!("cheaper on all {n} {word}-joint arms"),
+        (c, n) => format!("cheaper on {c} of the {n} {word}-joint arms"),
+    };
+    format!("{what} ({})", span(v))
+}
+
+/// How the ratios `next` sit against `prev`: below all, above all, or among them.
+fn trend(prev: &[f64], next: &[f64]) -> &'static str {
+    let lo = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
+    if hi(next) < lo(prev) {
+        "falls"
+    } else if lo(next) > hi(prev) {
+        "rises"
+    } else if prev.len() == 1 {
+        "spreads around the SCARA's"
+    } else {
+        "stays within the previous range"
+    }
+}
+
+/// "Is PD+FMT cheaper than PD+MBT on each core, and how does that change from 2 to 3 (to 6)
+/// joints?", from the ratios (joints, [M4F, M0]); `None` is an arm with no measurement on that
+/// core.
 fn verdict(ratios: &[(usize, [Option<f64>; 2])]) -> String {
+    let mut counts: Vec<usize> = ratios.iter().map(|(j, _)| *j).collect();
+    counts.sort_unstable();
+    counts.dedup();
     let mut s = String::new();
     for (i, (_, name)) in CORES.iter().enumerate() {
-        let two: Vec<f64> = ratios
+        let of = |j: usize| -> Vec<f64> {
+            ratios
+                .iter()
+                .filter(|(k, _)| *k == j)
+                .filter_map(|(_, r)| r[i])
+                .collect()
+        };
+        let groups: Vec<(usize, Vec<f64>)> = counts
             .iter()
-            .filter(|(j, _)| *j == 2)
-            .filter_map(|(_, r)| r[i])
+            .map(|&j| (j, of(j)))
+            .filter(|(_, v)| !v.is_empty())
             .collect();
-        let three: Vec<f64> = ratios
-            .iter()
-            .filter(|(j, _)| *j == 3)
-            .filter_map(|(_, r)| r[i])
-            .collect();
-        let (Some(&two), false) = (two.first(), three.is_empty()) else {
+        let Some(((2, two), rest)) = groups.split_first() else {
             continue;
         };
-        let lo = three.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = three.iter().copied().fold(0.0, f64::max);
-        let cheaper = three.iter().filter(|&&v| v < 1.0).count();
-        let on_three = match cheaper {
-            0 => format!("not cheaper on any of the {} three-joint arms", three.len()),
-            n if n == three.len() => format!("cheaper on all {n} three-joint arms"),
-            n => format!("cheaper on {n} of the {} three-joint arms", three.len()),
-        };
+        if rest.is_empty() {
+            continue;
+        }
+        let arms: Vec<String> = rest.iter().map(|(j, v)| on_arms(*j, v)).collect();
+        let steps: Vec<String> = groups
+            .windows(2)
+            .map(|w| format!("from {} to {} joints {}", w[0].0, w[1].0, trend(&w[0].1, &w[1].1)))
+            .collect();
+        let chain: Vec<String> = groups.iter().map(|(_, v)| span(v)).collect();
+        let missing: Vec<String> = counts
+            .iter()
+            .filter(|&&j| {
+                let all = ratios.iter().filter(|(k, _)| *k == j).count();
+                j != 2 && of(j).len() < all
+            })
+            .map(|&j| joints_word(j))
+            .collect();
         let _ = writeln!(
             s,
-            "- **{name}:** PD+FMT is {} than PD+MBT on the 2-joint SCARA ({two:.2}×) and {on_three} \
-             ({lo:.2}–{hi:.2}×): from 2 to 3 joints the ratio {} ({two:.2}× → {lo:.2}–{hi:.2}×).",
-            if two < 1.0 { "cheaper" } else { "not cheaper" },
-            if hi < two {
-                "falls"
-            } else if lo > two {
-                "rises"
+            "- **{name}:** PD+FMT is {} than PD+MBT on the 2-joint SCARA ({}) and {}: the ratio \
+             {} ({}).{}",
+            if two[0] < 1.0 { "cheaper" } else { "not cheaper" },
+            span(two),
+            and_list(&arms),
+            and_list(&steps),
+            chain.join(" → "),
+            if missing.is_empty() {
+                String::new()
             } else {
-                "spreads around the SCARA's"
+                format!(
+                    " Not measured on this core: the {}-joint arm's laws (see the table).",
+                    missing.join(", ")
+                )
             }
         );
     }
     s
+}
+
+/// "a", "a and b", "a, b and c".
+fn and_list(v: &[String]) -> String {
+    match v {
+        [] => String::new(),
+        [a] => a.clone(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    }
 }
 
 #[cfg(test)]
@@ -240,7 +320,10 @@ mod tests {
             m4.contains("Cortex-M4F") && m4.contains("not cheaper on any of the 2 three-joint"),
             "{m4}"
         );
-        assert!(m4.contains("falls (4.93× → 1.88–2.15×)"), "{m4}");
+        assert!(
+            m4.contains("from 2 to 3 joints falls (4.93× → 1.88–2.15×)"),
+            "{m4}"
+        );
         let m0 = v.lines().nth(1).unwrap();
         assert!(
             m0.contains("cheaper on 1 of the 2 three-joint arms (0.86–1.22×)"),
@@ -251,5 +334,20 @@ mod tests {
             rising.contains("is cheaper than PD+MBT on the 2-joint") && rising.contains("rises")
         );
         assert_eq!(rising.lines().count(), 1, "no M0 line without M0 data");
+        let six = verdict(&[
+            (2, [Some(4.93), Some(2.02)]),
+            (3, [Some(2.15), Some(1.22)]),
+            (3, [Some(1.88), Some(0.86)]),
+            (6, [Some(0.70), None]),
+        ]);
+        let m4 = six.lines().next().unwrap();
+        assert!(m4.contains("cheaper on the six-joint arm (0.70×)"), "{m4}");
+        assert!(
+            m4.contains("from 3 to 6 joints falls (4.93× → 1.88–2.15× → 0.70×)"),
+            "{m4}"
+        );
+        let m0 = six.lines().nth(1).unwrap();
+        assert!(m0.contains("Not measured on this core: the six-joint"), "{m0}");
+        assert!(!m4.contains("Not measured"), "{m4}");
     }
 }

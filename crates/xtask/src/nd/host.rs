@@ -12,11 +12,11 @@ use fuzzymap_fis::{BakedData, BakedMap, MAX_GRID_INPUTS};
 use fuzzymap_manipulator::TaskChain;
 use fuzzymap_mapping::nd::{NdElementMap, NdElementValue, NdMapSet, NdMatrix};
 
-use super::{codegen, NdLaw, NdSample, N};
+use super::{codegen, NdLaw, NdSample};
 
 /// The f32 laws of one experiment.
 #[derive(Debug, Clone)]
-pub struct HostLaws {
+pub struct HostLaws<const N: usize> {
     /// The URDF chain in f32 with the experiment's task.
     pub arm: TaskChain<f32, N, N>,
     /// PD gains.
@@ -145,18 +145,24 @@ impl Baked {
     }
 
     /// The slot tables of `gen/nd_<key>.rs`: `FMT_MAPS` and, when g is mapped, `G_SLOTS`.
-    pub fn slots_rust(&self, maps: &NdMapSet) -> String {
+    pub fn slots_rust<const N: usize>(&self, maps: &NdMapSet) -> Result<String> {
         let (a, b) = matrices(maps);
-        let mut s = String::from(
+        let mut s = format!(
             "/// A baked map in flash.\npub type Map = &'static BakedMap<'static, f32>;\n\
              /// PD+FMT's maps (Jᵀ or Kᵀ, B J⁻¹ or B K⁻¹), row-major.\n#[rustfmt::skip]\n\
-             pub static FMT_MAPS: NdFmtMaps<Map, 3, 3> = NdFmtMaps {\n",
+             pub static FMT_MAPS: NdFmtMaps<Map, {N}, {N}> = NdFmtMaps {{\n",
         );
         for (field, m) in [("jt", a), ("bjinv", b)] {
             let _ = writeln!(s, "    {field}: [");
             let idx: Vec<usize> = (0..maps.elements.len())
                 .filter(|&i| maps.elements[i].element.matrix == m)
                 .collect();
+            anyhow::ensure!(
+                idx.len() == N * N,
+                "{m:?}: {} elements, expected {}",
+                idx.len(),
+                N * N
+            );
             for row in idx.chunks(N) {
                 let cells: Vec<String> = row
                     .iter()
@@ -182,7 +188,7 @@ impl Baked {
                 cells.join(", ")
             );
         }
-        s
+        Ok(s)
     }
 
     /// Element `i`'s slot on the host (the baked map).
@@ -210,7 +216,10 @@ impl Baked {
             .collect()
     }
 
-    fn fmt_maps(&self, maps: &NdMapSet) -> Result<NdFmtMaps<BakedMap<'_, f32>, N, N>> {
+    fn fmt_maps<const N: usize>(
+        &self,
+        maps: &NdMapSet,
+    ) -> Result<NdFmtMaps<BakedMap<'_, f32>, N, N>> {
         let (a, b) = matrices(maps);
         Ok(NdFmtMaps {
             jt: square(self.slots_of(maps, a))?,
@@ -219,7 +228,10 @@ impl Baked {
         })
     }
 
-    fn gravity_map(&self, maps: &NdMapSet) -> Result<NdGravityMap<BakedMap<'_, f32>, N, f32>> {
+    fn gravity_map<const N: usize>(
+        &self,
+        maps: &NdMapSet,
+    ) -> Result<NdGravityMap<BakedMap<'_, f32>, N, f32>> {
         let v = self.slots_of(maps, NdMatrix::Gravity);
         let slots: [NdSlot<_>; N] = v
             .try_into()
@@ -228,14 +240,17 @@ impl Baked {
     }
 }
 
-fn square<E>(v: Vec<NdSlot<E>>) -> Result<[[NdSlot<E>; N]; N]> {
+fn square<E, const N: usize>(v: Vec<NdSlot<E>>) -> Result<[[NdSlot<E>; N]; N]> {
     anyhow::ensure!(v.len() == N * N, "{} slots, expected {}", v.len(), N * N);
     let mut it = v.into_iter();
     let mut next = || it.next().unwrap_or(NdSlot::Constant(f64::NAN));
     Ok(core::array::from_fn(|_| core::array::from_fn(|_| next())))
 }
 
-fn run<C: Controller<f32, N, N>>(mut c: C, samples: &[NdSample]) -> Result<Vec<Vec<f32>>> {
+fn run<C: Controller<f32, N, N>, const N: usize>(
+    mut c: C,
+    samples: &[NdSample<N>],
+) -> Result<Vec<Vec<f32>>> {
     samples
         .iter()
         .enumerate()
@@ -247,14 +262,14 @@ fn run<C: Controller<f32, N, N>>(mut c: C, samples: &[NdSample]) -> Result<Vec<V
         .collect()
 }
 
-impl HostLaws {
+impl<const N: usize> HostLaws<N> {
     /// The host's f32 torques of `law` on every sample, N m.
     pub fn torques(
         &self,
         law: NdLaw,
         baked: &Baked,
         maps: &NdMapSet,
-        samples: &[NdSample],
+        samples: &[NdSample<N>],
     ) -> Result<Vec<Vec<f32>>> {
         let arm = self.arm.clone();
         match (law, self.gravity) {

@@ -21,15 +21,14 @@ pub use host::HostLaws;
 
 use crate::schema::{ControllerReport, NdExperimentReport};
 
-/// The measured experiments: key (firmware module and `embedded.json` key) and file.
-pub const EXPERIMENTS: [(&str, &str); 3] = [
+/// The measured experiments: key (firmware module and `embedded.json` key) and file. Each
+/// has 3 or 6 joints (= task coordinates); [`prepare`] dispatches on the file's count.
+pub const EXPERIMENTS: [(&str, &str); 4] = [
     ("planar3", "experiments/planar3.toml"),
     ("ur5_position", "experiments/ur5-position.toml"),
     ("so100_position", "experiments/so100-position.toml"),
+    ("ur5_pose", "experiments/ur5-pose.toml"),
 ];
-
-/// Joints (and task coordinates) of every measured experiment.
-pub const N: usize = 3;
 
 /// An n-joint law as one firmware binary (`nd_<experiment>_<name>`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -76,7 +75,7 @@ impl NdLaw {
 
 /// One controller input in f32 (the firmware's `NdSample`).
 #[derive(Debug, Clone, Copy)]
-pub struct NdSample {
+pub struct NdSample<const N: usize> {
     /// t, s.
     pub t: f32,
     /// Measured joint state.
@@ -96,8 +95,10 @@ pub struct NdExperiment {
     pub gravity: bool,
     /// Structured maps (rotation by q1 exact) or plain.
     pub structured: bool,
-    /// Samples, in the order the firmware runs them.
-    pub samples: Vec<NdSample>,
+    /// Joints N (= task coordinates).
+    pub joints: usize,
+    /// How many samples the firmware runs.
+    pub samples: usize,
     /// The host's f32 torques per law, per sample, N m.
     pub host: Vec<(NdLaw, Vec<Vec<f32>>)>,
     /// How many maps and constants PD+FMT has.
@@ -115,7 +116,7 @@ impl NdExperiment {
     ) -> NdExperimentReport {
         NdExperimentReport {
             experiment: self.file.to_string(),
-            joints: N,
+            joints: self.joints,
             gravity: self.gravity,
             maps: self.maps_described.clone(),
             states,
@@ -141,14 +142,14 @@ fn gains32(g: Gains<f64>) -> Gains<f32> {
 /// `count` samples of PD+MBT's closed loop (f64, the experiment's plant and rate, the exact g
 /// where gravity acts) along the experiment's path, evenly spaced in time, rounded to f32, in
 /// stride-`stride` order.
-fn closed_loop_samples(
+fn closed_loop_samples<const N: usize>(
     exp: &ChainExperiment,
     model: &TaskChain<f64, N, N>,
     start: JointState<f64, N>,
     gravity: bool,
     count: usize,
     stride: usize,
-) -> Result<Vec<NdSample>> {
+) -> Result<Vec<NdSample<N>>> {
     let trajectory = exp.trajectory.build::<N>()?;
     let config = NdConfig {
         control_rate_hz: exp.sim.control_rate_hz,
@@ -177,7 +178,7 @@ fn closed_loop_samples(
         "{count} states requested, the run has {n} samples"
     );
     let c32 = |v: &[f64; N]| v.map(|x| x as f32);
-    let picked: Vec<NdSample> = (0..count)
+    let picked: Vec<NdSample<N>> = (0..count)
         .map(|i| {
             let s = &rec.samples[if count == 1 {
                 0
@@ -207,6 +208,7 @@ fn closed_loop_samples(
 
 /// Prepares experiment `key` (file `file` under `root`): samples, maps, the generated
 /// `gen/chain_<key>.rs`, `gen/nd_<key>.rs` and `gen/nd_maps_<key>.rs`, the host torques.
+/// Arms of 3 and 6 joints.
 pub fn prepare(
     root: &Path,
     (key, file): (&'static str, &'static str),
@@ -215,11 +217,20 @@ pub fn prepare(
     gen: &Path,
 ) -> Result<NdExperiment> {
     let exp = load_chain(&root.join(file))?;
-    anyhow::ensure!(
-        exp.joints() == N,
-        "{file}: {} joints, expected {N}",
-        exp.joints()
-    );
+    match exp.joints() {
+        3 => prepare_n::<3>(&exp, (key, file), count, stride, gen),
+        6 => prepare_n::<6>(&exp, (key, file), count, stride, gen),
+        n => anyhow::bail!("{file}: {n} joints, expected 3 or 6"),
+    }
+}
+
+fn prepare_n<const N: usize>(
+    exp: &ChainExperiment,
+    (key, file): (&'static str, &'static str),
+    count: usize,
+    stride: usize,
+    gen: &Path,
+) -> Result<NdExperiment> {
     let model = exp.model::<N>()?;
     let trajectory = exp.trajectory.build::<N>()?;
     let guess: [f64; N] = exp
@@ -230,8 +241,8 @@ pub fn prepare(
         .context("simulation.initial_q_guess_rad")?;
     let start = start_on(&model, &*trajectory, &guess)?;
     let gravity = exp.gravity_acts::<N>()?;
-    let samples = closed_loop_samples(&exp, &model, start, gravity, count, stride)?;
-    let (maps, structured) = train::train(&exp, &model, &*trajectory, &start.q, gravity)?;
+    let samples = closed_loop_samples(exp, &model, start, gravity, count, stride)?;
+    let (maps, structured) = train::train(exp, &model, &*trajectory, &start.q, gravity)?;
     let chain32 = fuzzymap_chain::UrdfChain::<f32, N>::from_str_named(
         &exp.urdf_text,
         &exp.urdf.display().to_string(),
@@ -262,26 +273,27 @@ pub fn prepare(
         .collect::<Result<Vec<_>>>()?;
     std::fs::write(
         gen.join(format!("nd_{key}.rs")),
-        to_rust(&laws, &samples, &baked.slots_rust(&maps)),
+        to_rust(&laws, &samples, &baked.slots_rust::<N>(&maps)?),
     )?;
     Ok(NdExperiment {
         key,
         file,
         gravity,
         structured,
-        samples,
+        joints: N,
+        samples: samples.len(),
         host,
         maps_described: baked.describe(&maps),
     })
 }
 
-fn pair(v: &[f32; N]) -> String {
+fn pair<const N: usize>(v: &[f32; N]) -> String {
     let s: Vec<String> = v.iter().map(|&x| codegen::f32_bits(x)).collect();
     format!("[{}]", s.join(", "))
 }
 
 /// `gen/nd_<key>.rs`: gains, samples, PD+FMT's slots and one constructor per law.
-fn to_rust(laws: &HostLaws, samples: &[NdSample], slots: &str) -> String {
+fn to_rust<const N: usize>(laws: &HostLaws<N>, samples: &[NdSample<N>], slots: &str) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,

@@ -1,7 +1,9 @@
 //! PD+FMT's n-joint maps trained as `fuzzymap reproduce --experiment FILE` trains them
 //! (`crates/cli/src/commands/reproduce/nd_fmt.rs`): over the joint box around the path's joint
 //! states (inverse kinematics every 0.05 s), structured by the rotation about the base's
-//! vertical axis when the arm has one, plain otherwise; the experiment's `[mapping]` settings.
+//! vertical axis when the arm has one, plain otherwise, or from `[mapping] inputs` when the
+//! experiment lists them; the experiment's `[mapping]` settings (MFs, consequents, epochs, box
+//! margin, points per joint, joint sums) as `ChainMapSettings` reads them.
 
 use anyhow::{Context, Result};
 use fuzzymap_experiment::chain::{ChainExperiment, ChainMapSettings};
@@ -15,18 +17,18 @@ use fuzzymap_sim::TaskTrajectory;
 /// The spacing of the path's joint states (reproduce's `FMT_PATH_STEP_S`), s.
 const PATH_STEP_S: f64 = 0.05;
 
-/// Reproduce's map configuration (`nd_fmt.rs::config`).
+/// Reproduce's map configuration (`nd_fmt.rs::config`): the given inputs, the experiment's
+/// MF count, consequents, epochs and joint-sum analysis.
 fn config(
-    n: usize,
+    inputs: Vec<MapInput>,
     set: &ChainMapSettings,
     structured: bool,
     gravity: bool,
     domain: JointBox,
 ) -> NdMapConfig {
-    let first = usize::from(structured);
     NdMapConfig {
-        inputs: (first..n).map(MapInput::Joint).collect(),
-        mfs: vec![set.mfs_per_input; n - first],
+        mfs: vec![set.mfs_per_input; inputs.len()],
+        inputs,
         mf_type: MfType::Trimf,
         output_type: if set.linear_outputs {
             OutputType::Linear
@@ -38,7 +40,7 @@ fn config(
         structured,
         gravity,
         prune: true,
-        joint_sums: false,
+        joint_sums: set.joint_sums,
         domain,
         budget: NdBudget::default(),
     }
@@ -77,18 +79,37 @@ where
     let set = &exp.mapping;
     let states = path_states(model, trajectory, q0, exp.sim.duration_s)?;
     let domain = JointBox::covering(&states, set.box_margin_rad, &[set.points_per_joint; N])?;
-    match train_nd_maps(
-        model,
-        &config(N, set, true, gravity, domain.clone()),
-        &states,
-        &(),
-    ) {
-        Ok(t) => Ok((t.maps, true)),
-        Err(_) => Ok((
-            train_nd_maps(model, &config(N, set, false, gravity, domain), &states, &())
-                .with_context(|| format!("training PD+FMT's maps of {}", exp.source))?
-                .maps,
-            false,
+    let attempt = |c: NdMapConfig| {
+        let structured = c.structured;
+        train_nd_maps(model, &c, &states, &())
+            .map(|t| (t.maps, structured))
+            .with_context(|| format!("training PD+FMT's maps of {}", exp.source))
+    };
+    match &set.inputs {
+        // `[mapping] inputs`: those, once, structured when none of them turns with joint 1.
+        Some(inputs) => attempt(config(
+            inputs.clone(),
+            set,
+            set.structured(exp.task),
+            gravity,
+            domain,
         )),
+        // Default: q2 … qN structured, or q1 … qN plain when the structure does not apply.
+        None => attempt(config(
+            (1..N).map(MapInput::Joint).collect(),
+            set,
+            true,
+            gravity,
+            domain.clone(),
+        ))
+        .or_else(|_| {
+            attempt(config(
+                (0..N).map(MapInput::Joint).collect(),
+                set,
+                false,
+                gravity,
+                domain,
+            ))
+        }),
     }
 }
