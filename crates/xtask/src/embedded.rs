@@ -183,14 +183,32 @@ pub fn run(args: &Args) -> Result<bool> {
     };
     for e in &nd_sets {
         let mut targets = BTreeMap::new();
+        let mut not_fitting: BTreeMap<String, BTreeMap<String, String>> = BTreeMap::new();
         for t in &TARGETS {
             let mut laws = BTreeMap::new();
             for (law, _) in &e.host {
-                laws.insert(law.name().to_string(), checked(t, &law.bin(e.key))?);
+                let bin = law.bin(e.key);
+                match results.get(&(t.key, bin.clone())) {
+                    Some(Err(err)) => {
+                        if let Some(why) =
+                            crate::measure::not_fitting(&format!("{err:#}"), t.ram_bytes)
+                        {
+                            progress(start, &format!("{bin} does not fit {}: {why}", t.board));
+                            not_fitting
+                                .entry(t.key.to_string())
+                                .or_default()
+                                .insert(law.name().to_string(), why);
+                            continue;
+                        }
+                    }
+                    _ => {}
+                }
+                laws.insert(law.name().to_string(), checked(t, &bin)?);
             }
             targets.insert(t.key.to_string(), laws);
         }
-        let r = e.report(args.nd_states, args.nd_traced, nd_stride, targets);
+        let mut r = e.report(args.nd_states, args.nd_traced, nd_stride, targets);
+        r.not_fitting = not_fitting;
         report.nd.insert(e.key.to_string(), r);
     }
     for t in &TARGETS {

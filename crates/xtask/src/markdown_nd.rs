@@ -89,9 +89,12 @@ fn experiment(s: &mut String, key: &str, e: &NdExperimentReport) {
              |---|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"
         );
         let mbt = laws.get("mbt");
+        let unfit = e.not_fitting.get(core);
         for (law, label) in ND_ORDER {
             if let Some(c) = laws.get(law) {
                 row(s, label, c, mbt);
+            } else if let Some(why) = unfit.and_then(|u| u.get(law)) {
+                let _ = writeln!(s, "| {label} | does not fit: {why} |{}", " – |".repeat(14));
             }
         }
         s.push('\n');
@@ -178,6 +181,21 @@ pub fn per_arm(r: &EmbeddedReport) -> String {
     }
     s.push('\n');
     s.push_str(&verdict(&ratios));
+    for (key, e) in &r.nd {
+        for (core, name) in CORES {
+            for (law, why) in e.not_fitting.get(core).into_iter().flatten() {
+                let label = ND_ORDER
+                    .iter()
+                    .find(|(k, _)| k == law)
+                    .map_or(law.as_str(), |l| l.1);
+                let _ = writeln!(
+                    s,
+                    "- **Does not fit the {name}:** {} {label}: {why}; not measured there (–).",
+                    arm_label(key)
+                );
+            }
+        }
+    }
     s
 }
 
@@ -261,7 +279,14 @@ fn verdict(ratios: &[(usize, [Option<f64>; 2])]) -> String {
         let arms: Vec<String> = rest.iter().map(|(j, v)| on_arms(*j, v)).collect();
         let steps: Vec<String> = groups
             .windows(2)
-            .map(|w| format!("from {} to {} joints {}", w[0].0, w[1].0, trend(&w[0].1, &w[1].1)))
+            .map(|w| {
+                format!(
+                    "from {} to {} joints {}",
+                    w[0].0,
+                    w[1].0,
+                    trend(&w[0].1, &w[1].1)
+                )
+            })
             .collect();
         let chain: Vec<String> = groups.iter().map(|(_, v)| span(v)).collect();
         let missing: Vec<String> = counts
@@ -272,7 +297,8 @@ fn verdict(ratios: &[(usize, [Option<f64>; 2])]) -> String {
             })
             .map(|&j| joints_word(j))
             .collect();
-        let _ = writeln!(
+        let _ =
+            writeln!(
             s,
             "- **{name}:** PD+FMT is {} than PD+MBT on the 2-joint SCARA ({}) and {}: the ratio \
              {} ({}).{}",
@@ -285,7 +311,8 @@ fn verdict(ratios: &[(usize, [Option<f64>; 2])]) -> String {
                 String::new()
             } else {
                 format!(
-                    " Not measured on this core: the {}-joint arm's laws (see the table).",
+                    " The {}-joint arm's ratio is missing on this core (a law not measured there, \
+                     below).",
                     missing.join(", ")
                 )
             }
@@ -347,7 +374,7 @@ mod tests {
             "{m4}"
         );
         let m0 = six.lines().nth(1).unwrap();
-        assert!(m0.contains("Not measured on this core: the six-joint"), "{m0}");
-        assert!(!m4.contains("Not measured"), "{m4}");
+        assert!(m0.contains("The six-joint arm's ratio is missing"), "{m0}");
+        assert!(!m4.contains("missing"), "{m4}");
     }
 }

@@ -63,6 +63,27 @@ pub(crate) fn samples_symbol(bin: &str) -> String {
     format!("{bin}::arm::SAMPLES")
 }
 
+/// Where both boards' RAM starts (`embedded/firmware/memory/*.x`); the stack grows down to it.
+const RAM_ORIGIN: u32 = 0x2000_0000;
+
+/// Why a failed run did not fit the board, when it did not: QEMU's lockup dump with the stack
+/// pointer (R13) below the RAM's start, i.e. the stack overflowed the board's RAM.
+pub(crate) fn not_fitting(error: &str, ram_bytes: u32) -> Option<String> {
+    if !error.contains("Lockup") {
+        return None;
+    }
+    let at = error.find("R13=")? + 4;
+    let sp = u32::from_str_radix(error.get(at..at + 8)?, 16).ok()?;
+    (sp < RAM_ORIGIN).then(|| {
+        format!(
+            "the stack overflows the {} KiB of RAM (QEMU lockup with SP = 0x{sp:08x}, {} B below \
+             the RAM's start)",
+            ram_bytes / 1024,
+            RAM_ORIGIN - sp
+        )
+    })
+}
+
 /// False (and a message) when a firmware's torques differ from the host's or it links an
 /// allocation routine.
 pub(crate) fn verdict_ok(r: &ControllerReport, bin: &str, target: &str) -> bool {
@@ -199,4 +220,25 @@ fn measure_one(job: &Job<'_>, out: &Path, start: Instant) -> Result<ControllerRe
             .collect(),
         f64_routines,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::not_fitting;
+
+    #[test]
+    fn a_lockup_below_the_ram_is_a_stack_overflow() {
+        let dump = "qemu: fatal: Lockup: can't escalate 3 to HardFault\nR12=00000000 \
+                    R13=1fffb788 R14=fffffff9";
+        let why = not_fitting(dump, 16 * 1024).expect("overflow");
+        assert!(
+            why.contains("16 KiB") && why.contains("18552 B below"),
+            "{why}"
+        );
+        assert_eq!(
+            not_fitting(&dump.replace("1fffb788", "20001000"), 16384),
+            None
+        );
+        assert_eq!(not_fitting("MISMATCH R13=1fffb788", 16384), None);
+    }
 }

@@ -41,6 +41,9 @@ pub struct NdExperimentReport {
     pub states_source: String,
     /// Per core (`cortex-m4f`, `cortex-m0`), per law (`pd`, `mbt`, `fmt`, `full`).
     pub targets: BTreeMap<String, BTreeMap<String, ControllerReport>>,
+    /// Per core, per law: why the firmware did not fit the board (it is not measured there).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub not_fitting: BTreeMap<String, BTreeMap<String, String>>,
 }
 
 /// How the numbers were made.

@@ -17,6 +17,8 @@ pub struct Target {
     pub core: Core,
     /// Description for the report.
     pub describe: &'static str,
+    /// RAM the firmware may use (its `memory.x`), bytes.
+    pub ram_bytes: u32,
 }
 
 /// Cortex-M4F on QEMU's MPS2 AN386, and Cortex-M0 on QEMU's BBC micro:bit (nRF51822,
@@ -29,6 +31,7 @@ pub const TARGETS: [Target; 2] = [
         cpu: Some("cortex-m4"),
         core: Core::M4,
         describe: "Cortex-M4F (FPv4-SP single-precision FPU), QEMU mps2-an386",
+        ram_bytes: 64 * 1024,
     },
     Target {
         key: "cortex-m0",
@@ -37,6 +40,7 @@ pub const TARGETS: [Target; 2] = [
         cpu: None,
         core: Core::M0,
         describe: "Cortex-M0 (no FPU: f32 in software), QEMU microbit (nRF51822, 16 KiB RAM, 256 KiB flash)",
+        ram_bytes: 16 * 1024,
     },
 ];
 

@@ -128,6 +128,7 @@ impl NdExperiment {
                 if self.gravity { "exact" } else { "no" }
             ),
             targets,
+            not_fitting: BTreeMap::new(),
         }
     }
 }
