@@ -188,20 +188,17 @@ pub fn run(args: &Args) -> Result<bool> {
             let mut laws = BTreeMap::new();
             for (law, _) in &e.host {
                 let bin = law.bin(e.key);
-                match results.get(&(t.key, bin.clone())) {
-                    Some(Err(err)) => {
-                        if let Some(why) =
-                            crate::measure::not_fitting(&format!("{err:#}"), t.ram_bytes)
-                        {
-                            progress(start, &format!("{bin} does not fit {}: {why}", t.board));
-                            not_fitting
-                                .entry(t.key.to_string())
-                                .or_default()
-                                .insert(law.name().to_string(), why);
-                            continue;
-                        }
-                    }
-                    _ => {}
+                let failed = match results.get(&(t.key, bin.clone())) {
+                    Some(Err(err)) => crate::measure::not_fitting(&format!("{err:#}"), t.ram_bytes),
+                    _ => None,
+                };
+                if let Some(why) = failed {
+                    progress(start, &format!("{bin} does not fit {}: {why}", t.board));
+                    not_fitting
+                        .entry(t.key.to_string())
+                        .or_default()
+                        .insert(law.name().to_string(), why);
+                    continue;
                 }
                 laws.insert(law.name().to_string(), checked(t, &bin)?);
             }

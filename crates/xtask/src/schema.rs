@@ -249,6 +249,14 @@ mod tests {
                 )]
                 .into_iter()
                 .collect(),
+                not_fitting: [(
+                    "cortex-m0".to_string(),
+                    [("fmt".to_string(), "the stack overflows".to_string())]
+                        .into_iter()
+                        .collect(),
+                )]
+                .into_iter()
+                .collect(),
             },
         );
         let written = serde_json::to_value(&r).unwrap();
