@@ -42,7 +42,7 @@ pub struct Args {
     /// Parallel QEMU runs.
     #[arg(long, default_value_t = 2)]
     pub jobs: usize,
-    /// States every n-joint firmware runs (planar3, ur5-position, so100-position).
+    /// States every n-joint firmware runs (planar3, ur5-position, so100-position, ur5-pose).
     #[arg(long, default_value_t = 100)]
     pub nd_states: usize,
     /// Of those, how many the instruction trace measures.

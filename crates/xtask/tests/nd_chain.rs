@@ -20,6 +20,10 @@ pub mod planar3 {
 pub mod ur5_position {
     include!("data/chain_ur5_position.rs");
 }
+/// The generated chain of `ur5_pose` (6 joints).
+pub mod ur5_pose {
+    include!("data/chain_ur5_pose.rs");
+}
 /// The generated chain of `so100_position`.
 pub mod so100_position {
     include!("data/chain_so100_position.rs");
@@ -30,9 +34,9 @@ fn root() -> PathBuf {
 }
 
 /// The experiment's URDF chain in f32 with its task, as `xtask::nd::prepare` reads it.
-fn urdf_chain(file: &str) -> TaskChain<f32, 3, 3> {
+fn urdf_chain<const N: usize>(file: &str) -> TaskChain<f32, N, N> {
     let exp = load_chain(&root().join(file)).unwrap();
-    let chain = fuzzymap_chain::UrdfChain::<f32, 3>::from_str_named(
+    let chain = fuzzymap_chain::UrdfChain::<f32, N>::from_str_named(
         &exp.urdf_text,
         &exp.urdf.display().to_string(),
         &exp.spec,
@@ -42,8 +46,8 @@ fn urdf_chain(file: &str) -> TaskChain<f32, 3, 3> {
     TaskChain::new(chain, exp.task).unwrap()
 }
 
-fn check(file: &str, generated: Option<TaskChain<f32, 3, 3>>, text: &str) {
-    let host = urdf_chain(file);
+fn check<const N: usize>(file: &str, generated: Option<TaskChain<f32, N, N>>, text: &str) {
+    let host = urdf_chain::<N>(file);
     let target = generated.expect("the generated chain builds");
     assert_eq!(
         target, host,
@@ -88,5 +92,14 @@ fn so100_position_generated_chain_is_the_urdf_chain() {
         "experiments/so100-position.toml",
         so100_position::task_chain(),
         include_str!("data/chain_so100_position.rs"),
+    );
+}
+
+#[test]
+fn ur5_pose_generated_chain_is_the_urdf_chain() {
+    check(
+        "experiments/ur5-pose.toml",
+        ur5_pose::task_chain(),
+        include_str!("data/chain_ur5_pose.rs"),
     );
 }
