@@ -42,7 +42,7 @@ pub struct Args {
     /// Parallel QEMU runs.
     #[arg(long, default_value_t = 2)]
     pub jobs: usize,
-    /// States every n-joint firmware runs (planar3, ur5-position, so100-position).
+    /// States every n-joint firmware runs (planar3, ur5-position, so100-position, ur5-pose).
     #[arg(long, default_value_t = 100)]
     pub nd_states: usize,
     /// Of those, how many the instruction trace measures.
@@ -183,14 +183,29 @@ pub fn run(args: &Args) -> Result<bool> {
     };
     for e in &nd_sets {
         let mut targets = BTreeMap::new();
+        let mut not_fitting: BTreeMap<String, BTreeMap<String, String>> = BTreeMap::new();
         for t in &TARGETS {
             let mut laws = BTreeMap::new();
             for (law, _) in &e.host {
-                laws.insert(law.name().to_string(), checked(t, &law.bin(e.key))?);
+                let bin = law.bin(e.key);
+                let failed = match results.get(&(t.key, bin.clone())) {
+                    Some(Err(err)) => crate::measure::not_fitting(&format!("{err:#}"), t.ram_bytes),
+                    _ => None,
+                };
+                if let Some(why) = failed {
+                    progress(start, &format!("{bin} does not fit {}: {why}", t.board));
+                    not_fitting
+                        .entry(t.key.to_string())
+                        .or_default()
+                        .insert(law.name().to_string(), why);
+                    continue;
+                }
+                laws.insert(law.name().to_string(), checked(t, &bin)?);
             }
             targets.insert(t.key.to_string(), laws);
         }
-        let r = e.report(args.nd_states, args.nd_traced, nd_stride, targets);
+        let mut r = e.report(args.nd_states, args.nd_traced, nd_stride, targets);
+        r.not_fitting = not_fitting;
         report.nd.insert(e.key.to_string(), r);
     }
     for t in &TARGETS {
