@@ -158,6 +158,8 @@ pub fn per_arm(r: &EmbeddedReport) -> String {
     for (key, e) in &r.nd {
         arms.push((arm_label(key).to_string(), e.joints, Some(key.as_str())));
     }
+    // By joint count (stable: the experiments' order within one count).
+    arms.sort_by_key(|(_, joints, _)| *joints);
     let mut s = String::from(
         "Mean cycles per step on the cores (`cargo run -p xtask -- embedded --out target/embedded`, \
          f32 in QEMU, cycles from the TRM timing table; the SCARA's PD+FMT is its structured \
@@ -276,7 +278,18 @@ fn verdict(ratios: &[(usize, [Option<f64>; 2])]) -> String {
         if rest.is_empty() {
             continue;
         }
-        let arms: Vec<String> = rest.iter().map(|(j, v)| on_arms(*j, v)).collect();
+        let scara = format!(
+            "{} than PD+MBT on the 2-joint SCARA ({})",
+            if two[0] < 1.0 {
+                "cheaper"
+            } else {
+                "not cheaper"
+            },
+            span(two)
+        );
+        let arms: Vec<String> = core::iter::once(scara)
+            .chain(rest.iter().map(|(j, v)| on_arms(*j, v)))
+            .collect();
         let steps: Vec<String> = groups
             .windows(2)
             .map(|w| {
@@ -297,13 +310,9 @@ fn verdict(ratios: &[(usize, [Option<f64>; 2])]) -> String {
             })
             .map(|&j| joints_word(j))
             .collect();
-        let _ =
-            writeln!(
+        let _ = writeln!(
             s,
-            "- **{name}:** PD+FMT is {} than PD+MBT on the 2-joint SCARA ({}) and {}: the ratio \
-             {} ({}).{}",
-            if two[0] < 1.0 { "cheaper" } else { "not cheaper" },
-            span(two),
+            "- **{name}:** PD+FMT is {}: the ratio {} ({}).{}",
             and_list(&arms),
             and_list(&steps),
             chain.join(" → "),
