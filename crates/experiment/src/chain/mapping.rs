@@ -2,7 +2,10 @@
 //! every key checked, unknown keys refused.
 
 use fuzzymap_manipulator::TaskKind;
-use fuzzymap_mapping::nd::{input_name, parse_input, sees_first_joint, MapInput, NdTask};
+use fuzzymap_mapping::nd::{
+    input_name, parse_input, sees_first_joint, JointBox, MapInput, NdBudget, NdMapConfig, NdTask,
+};
+use fuzzymap_mapping::{MfType, OutputType};
 use serde::Deserialize;
 
 use crate::error::{ExperimentError, Result};
@@ -75,6 +78,36 @@ impl ChainMapSettings {
         match &self.inputs {
             None => true,
             Some(l) => !l.iter().any(|&i| sees_first_joint(i, task)),
+        }
+    }
+
+    /// The training configuration of PD+FMT's maps from these settings (what `reproduce` and
+    /// the embedded measurement train): `inputs`, triangular MFs, ANFIS step size 0.01,
+    /// pruning on, the default budgets.
+    pub fn map_config(
+        &self,
+        inputs: Vec<MapInput>,
+        structured: bool,
+        gravity: bool,
+        domain: JointBox,
+    ) -> NdMapConfig {
+        NdMapConfig {
+            mfs: vec![self.mfs_per_input; inputs.len()],
+            inputs,
+            mf_type: MfType::Trimf,
+            output_type: if self.linear_outputs {
+                OutputType::Linear
+            } else {
+                OutputType::Constant
+            },
+            epochs: self.epochs,
+            step_size: 0.01,
+            structured,
+            gravity,
+            prune: true,
+            joint_sums: self.joint_sums,
+            domain,
+            budget: NdBudget::default(),
         }
     }
 }

@@ -6,45 +6,13 @@
 //! margin, points per joint, joint sums) as `ChainMapSettings` reads them.
 
 use anyhow::{Context, Result};
-use fuzzymap_experiment::chain::{ChainExperiment, ChainMapSettings};
+use fuzzymap_experiment::chain::ChainExperiment;
 use fuzzymap_manipulator::TaskChain;
-use fuzzymap_mapping::nd::{
-    train_nd_maps, JointBox, MapInput, NdBudget, NdMapConfig, NdMapSet, NdModel,
-};
-use fuzzymap_mapping::{MfType, OutputType};
+use fuzzymap_mapping::nd::{train_nd_maps, JointBox, MapInput, NdMapConfig, NdMapSet, NdModel};
 use fuzzymap_sim::TaskTrajectory;
 
 /// The spacing of the path's joint states (reproduce's `FMT_PATH_STEP_S`), s.
 const PATH_STEP_S: f64 = 0.05;
-
-/// Reproduce's map configuration (`nd_fmt.rs::config`): the given inputs, the experiment's
-/// MF count, consequents, epochs and joint-sum analysis.
-fn config(
-    inputs: Vec<MapInput>,
-    set: &ChainMapSettings,
-    structured: bool,
-    gravity: bool,
-    domain: JointBox,
-) -> NdMapConfig {
-    NdMapConfig {
-        mfs: vec![set.mfs_per_input; inputs.len()],
-        inputs,
-        mf_type: MfType::Trimf,
-        output_type: if set.linear_outputs {
-            OutputType::Linear
-        } else {
-            OutputType::Constant
-        },
-        epochs: set.epochs,
-        step_size: 0.01,
-        structured,
-        gravity,
-        prune: true,
-        joint_sums: set.joint_sums,
-        domain,
-        budget: NdBudget::default(),
-    }
-}
 
 /// The joint states along the path every [`PATH_STEP_S`], by inverse kinematics from `q0`.
 fn path_states<const N: usize>(
@@ -87,25 +55,19 @@ where
     };
     match &set.inputs {
         // `[mapping] inputs`: those, once, structured when none of them turns with joint 1.
-        Some(inputs) => attempt(config(
-            inputs.clone(),
-            set,
-            set.structured(exp.task),
-            gravity,
-            domain,
-        )),
+        Some(inputs) => {
+            attempt(set.map_config(inputs.clone(), set.structured(exp.task), gravity, domain))
+        }
         // Default: q2 … qN structured, or q1 … qN plain when the structure does not apply.
-        None => attempt(config(
+        None => attempt(set.map_config(
             (1..N).map(MapInput::Joint).collect(),
-            set,
             true,
             gravity,
             domain.clone(),
         ))
         .or_else(|_| {
-            attempt(config(
+            attempt(set.map_config(
                 (0..N).map(MapInput::Joint).collect(),
-                set,
                 false,
                 gravity,
                 domain,

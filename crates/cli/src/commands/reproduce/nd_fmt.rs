@@ -9,13 +9,12 @@
 //! 3, linear, 20, 0.1 rad, 7, off).
 
 use fuzzymap_control::nd::{MappedGravity, PdFmt};
-use fuzzymap_experiment::chain::{BoxedController, ChainExperiment, ChainMapSettings};
+use fuzzymap_experiment::chain::{BoxedController, ChainExperiment};
 use fuzzymap_manipulator::TaskChain;
 use fuzzymap_mapping::nd::{
-    input_name, train_nd_maps, JointBox, MapInput, NdBudget, NdMapConfig, NdMapSet, NdMatrix,
-    NdModel, NdTask, NdTrainedMaps,
+    input_name, train_nd_maps, JointBox, MapInput, NdMapConfig, NdMapSet, NdMatrix, NdModel,
+    NdTask, NdTrainedMaps,
 };
-use fuzzymap_mapping::{MfType, OutputType};
 use fuzzymap_report::{NdCostRow, NdMapErrors, NdMapTables, NdMarginRow};
 use serde_json::Value;
 
@@ -81,33 +80,6 @@ fn report_tables(trained: &NdTrainedMaps) -> NdMapTables {
     }
 }
 
-fn config(
-    inputs: Vec<MapInput>,
-    set: &ChainMapSettings,
-    structured: bool,
-    gravity: bool,
-    domain: JointBox,
-) -> NdMapConfig {
-    NdMapConfig {
-        mfs: vec![set.mfs_per_input; inputs.len()],
-        inputs,
-        mf_type: MfType::Trimf,
-        output_type: if set.linear_outputs {
-            OutputType::Linear
-        } else {
-            OutputType::Constant
-        },
-        epochs: set.epochs,
-        step_size: 0.01,
-        structured,
-        gravity,
-        prune: true,
-        joint_sums: set.joint_sums,
-        domain,
-        budget: NdBudget::default(),
-    }
-}
-
 /// Trains the maps as `[mapping]` says: its `inputs` once, or by default q2 … qN structured
 /// and, if the arm has no such structure, q1 … qN plain.
 fn train<const N: usize>(
@@ -128,25 +100,19 @@ where
             .map_err(|e| e.to_string())
     };
     match &set.inputs {
-        Some(inputs) => attempt(config(
-            inputs.clone(),
-            set,
-            set.structured(exp.task),
-            gravity,
-            domain,
-        )),
+        Some(inputs) => {
+            attempt(set.map_config(inputs.clone(), set.structured(exp.task), gravity, domain))
+        }
         None => {
-            let structured = config(
+            let structured = set.map_config(
                 (1..N).map(MapInput::Joint).collect(),
-                set,
                 true,
                 gravity,
                 domain.clone(),
             );
             attempt(structured).or_else(|_| {
-                attempt(config(
+                attempt(set.map_config(
                     (0..N).map(MapInput::Joint).collect(),
-                    set,
                     false,
                     gravity,
                     domain,
