@@ -162,8 +162,10 @@ impl Plant {
     ///
     /// The stages evaluate [`acceleration`](Self::acceleration)'s model with one `sin_cos` of
     /// q2 per step and no division on the velocity chain (`crate::stage`, issue 12): the
-    /// same q̈ up to rounding (a few ulp), not bit for bit. Finiteness is checked once per step;
-    /// a non-finite stage gives the error that stage's `acceleration` gives.
+    /// same q̈ up to rounding (a few ulp), not bit for bit. Finiteness is checked once per step,
+    /// on its result (NaN and ±∞ propagate into it); a step whose result is not finite checks
+    /// its start, torque and stages again, so a non-finite one gives the error that its
+    /// `acceleration` gives.
     ///
     /// # Errors
     /// [`crate::SimError::Arm`] when the state, the torque or a stage is not finite.
@@ -228,31 +230,22 @@ impl Plant {
         pivot: Pivot,
         d0: f64,
     ) -> Result<(JointState<f64>, f64)> {
-        if !all_finite(&[s.q, s.qd, tau]) {
-            self.acceleration(s.q, s.qd, tau)?;
-        }
         let frictionless = self.friction.is_zero();
         let add = |a: Vec2<f64>, b: Vec2<f64>, h: f64| [a[0] + h * b[0], a[1] + h * b[1]];
         let half = 0.5 * dt;
         let w = s.qd[1];
         let sc0 = pivot.sin_cos_at(d0);
-        let k1v = s.qd;
         let k1a = self.stage(sc0, s.qd, tau, frictionless);
         // Stage i sits at q2 + h_i · (q̇2 of stage i − 1): δ₂, δ₃, δ₄.
         let d2 = d0 + half * w;
         let d3 = d2 + (half * half) * k1a[1];
-        let (q2, v2) = (add(s.q, k1v, half), add(s.qd, k1a, half));
+        let v2 = add(s.qd, k1a, half);
         let k2a = self.stage(pivot.sin_cos_at(d2), v2, tau, frictionless);
         let d4 = (d0 + dt * w) + (dt * half) * k2a[1];
-        let (q3, v3) = (add(s.q, v2, half), add(s.qd, k2a, half));
+        let v3 = add(s.qd, k2a, half);
         let k3a = self.stage(pivot.sin_cos_at(d3), v3, tau, frictionless);
-        let (q4, v4) = (add(s.q, v3, dt), add(s.qd, k3a, dt));
+        let v4 = add(s.qd, k3a, dt);
         let k4a = self.stage(pivot.sin_cos_at(d4), v4, tau, frictionless);
-        if !all_finite(&[q2, v2, q3, v3, q4, v4]) {
-            for (q, v) in [(q2, v2), (q3, v3), (q4, v4)] {
-                self.acceleration(q, v, tau)?;
-            }
-        }
         let h6 = dt / 6.0;
         let comb = |x: Vec2<f64>, a: Vec2<f64>, b: Vec2<f64>, c: Vec2<f64>, d: Vec2<f64>| {
             [
@@ -260,12 +253,36 @@ impl Plant {
                 x[1] + h6 * (a[1] + 2.0 * b[1] + 2.0 * c[1] + d[1]),
             ]
         };
-        let d_next = (d0 + h6 * (k1v[1] + 2.0 * v2[1] + 2.0 * v3[1] + w)) + (h6 * dt) * k3a[1];
+        let d_next = (d0 + h6 * (w + 2.0 * v2[1] + 2.0 * v3[1] + w)) + (h6 * dt) * k3a[1];
         let next = JointState {
-            q: comb(s.q, k1v, v2, v3, v4),
+            q: comb(s.q, s.qd, v2, v3, v4),
             qd: comb(s.qd, k1a, k2a, k3a, k4a),
         };
+        // NaN and ±∞ propagate through every stage into the result (no operation below turns
+        // a non-finite operand into a finite value), so this one check stands for the checks of
+        // the start, the torque and each stage; only a failing step re-evaluates them.
+        if !all_finite(&[next.q, next.qd]) {
+            self.check_stages(s, tau, dt)?;
+        }
         Ok((next, d_next))
+    }
+
+    /// The checks of a step whose result is not finite (cold path): the start state and
+    /// torque, then each stage's state as RK4 forms it, by [`acceleration`](Self::acceleration),
+    /// so that the error names what first went non-finite. `Ok` when all of them are finite
+    /// (the result overflowed): the caller returns it and the next check reports it.
+    #[cold]
+    #[inline(never)]
+    fn check_stages(&self, s: &JointState<f64>, tau: Vec2<f64>, dt: f64) -> Result<()> {
+        let add = |a: Vec2<f64>, b: Vec2<f64>, h: f64| [a[0] + h * b[0], a[1] + h * b[1]];
+        let half = 0.5 * dt;
+        let k1 = self.acceleration(s.q, s.qd, tau)?;
+        let (q2, v2) = (add(s.q, s.qd, half), add(s.qd, k1, half));
+        let k2 = self.acceleration(q2, v2, tau)?;
+        let (q3, v3) = (add(s.q, v2, half), add(s.qd, k2, half));
+        let k3 = self.acceleration(q3, v3, tau)?;
+        self.acceleration(add(s.q, v3, dt), add(s.qd, k3, dt), tau)?;
+        Ok(())
     }
 }
 
@@ -294,4 +311,72 @@ impl Plant {
 #[inline]
 fn all_finite(vs: &[Vec2<f64>]) -> bool {
     vs.iter().flatten().fold(true, |ok, v| ok & v.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::SimError;
+
+    fn plant() -> Plant {
+        Plant::new(ArmParams::table1()).unwrap()
+    }
+
+    fn state(q: Vec2<f64>, qd: Vec2<f64>) -> JointState<f64> {
+        JointState { q, qd }
+    }
+
+    /// The one check of a step's result reports what the per-stage checks reported: the
+    /// error of `acceleration` at the start (state, then torque) or at the first non-finite
+    /// stage.
+    #[test]
+    fn a_non_finite_start_torque_or_stage_gives_acceleration_s_error() {
+        let p = plant();
+        let ok = state([-0.5, 1.35], [0.1, -0.2]);
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for j in 0..2 {
+                let mut s = ok;
+                s.q[j] = bad;
+                let want = p.acceleration(s.q, s.qd, [1.0, 1.0]).unwrap_err();
+                let got = p.rk4_step(&s, [1.0, 1.0], 1e-4).unwrap_err();
+                assert_eq!(got.to_string(), want.to_string(), "q[{j}] = {bad}");
+                let mut s = ok;
+                s.qd[j] = bad;
+                let want = p.acceleration(s.q, s.qd, [1.0, 1.0]).unwrap_err();
+                let got = p.rk4_step(&s, [1.0, 1.0], 1e-4).unwrap_err();
+                assert_eq!(got.to_string(), want.to_string(), "qd[{j}] = {bad}");
+                let mut tau = [1.0, 1.0];
+                tau[j] = bad;
+                let want = p.acceleration(ok.q, ok.qd, tau).unwrap_err();
+                let got = p.rk4_steps(&ok, 3, 1e-4, || tau).unwrap_err();
+                assert_eq!(got.to_string(), want.to_string(), "tau[{j}] = {bad}");
+            }
+        }
+        // Finite start and torque whose stages overflow: a stage's velocity is ∞.
+        let huge = state([0.0, 1.0], [1e300, 1e300]);
+        let err = p.rk4_step(&huge, [0.0, 0.0], 1e-4).unwrap_err();
+        assert!(matches!(err, SimError::Arm(_)), "{err}");
+        assert!(p.acceleration(huge.q, huge.qd, [0.0; 2]).is_ok());
+    }
+
+    /// A finite step passes the check: the result is what ten single steps give.
+    #[test]
+    fn finite_steps_pass_and_ten_steps_stay_within_rounding_of_single_steps() {
+        let p = plant();
+        let s0 = state([-0.501598, 1.352261], [0.3, -0.4]);
+        let tau = [2.0, 1.0];
+        let many = p.rk4_steps(&s0, 10, 1e-4, || tau).unwrap();
+        let mut one = s0;
+        for _ in 0..10 {
+            one = p.rk4_step(&one, tau, 1e-4).unwrap();
+        }
+        for (a, b) in many
+            .q
+            .iter()
+            .chain(&many.qd)
+            .zip(one.q.iter().chain(&one.qd))
+        {
+            assert!((a - b).abs() <= 1e-13 * b.abs().max(1.0), "{a} vs {b}");
+        }
+    }
 }
