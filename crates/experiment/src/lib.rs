@@ -28,7 +28,10 @@ pub use fuzzymap_mapping::{Element, ElementId, Factor};
 pub use ids::{ControllerId, ControllerInfo, SetupId, SetupInfo, CONTROLLERS, SETUPS};
 pub use load::{load, parse, ControllerGains, Experiment, PAPER_SOURCE, PAPER_TOML};
 pub use maps::{controller, maps_for};
-pub use overrides::{apply_overrides, known_keys, parse_with_overrides, Override, OverrideValue};
+pub use overrides::{
+    apply_overrides, known_keys, parse_varied, parse_with_overrides, trajectory_unvaried, Override,
+    OverrideValue,
+};
 pub use paper::{
     map_reference, paper_map_error, PaperMapErrors, PaperTracking, PAPER_MAP_ERRORS, PAPER_TRACKING,
 };

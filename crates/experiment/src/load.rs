@@ -115,12 +115,34 @@ pub fn load(path: Option<&Path>) -> Result<Experiment> {
 /// # Errors
 /// See [`load`].
 pub fn parse(text: &str, source: &str, base: Option<&Path>) -> Result<Experiment> {
+    parse_checking(text, source, base, TrajectoryCheck::Sample)
+}
+
+/// Whether loading samples the trajectory to check it ([`check_trajectory`]: finite and
+/// reachable at every control sample).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum TrajectoryCheck {
+    /// Sample it (what [`parse`] does).
+    Sample,
+    /// Skip it: the caller knows it passes (a sweep run that varies none of the keys the
+    /// check depends on, whose unvaried experiment was checked; the run's own reference
+    /// sampling checks it again, `fuzzymap_sim::Simulator::run`).
+    Known,
+}
+
+/// [`parse`], with the trajectory check as `check` says.
+pub(crate) fn parse_checking(
+    text: &str,
+    source: &str,
+    base: Option<&Path>,
+    check: TrajectoryCheck,
+) -> Result<Experiment> {
     let in_file = |cause: ExperimentError| ExperimentError::InFile {
         file: source.to_string(),
         cause: Box::new(cause),
     };
     let raw: RawExperiment = tomlerr::from_toml(text, source)?;
-    validate(raw, source, text, base).map_err(in_file)
+    validate(raw, source, text, base, check).map_err(in_file)
 }
 
 pub(crate) fn setting_error(e: SimError) -> ExperimentError {
@@ -464,6 +486,7 @@ fn validate(
     source: &str,
     text: &str,
     base: Option<&Path>,
+    check: TrajectoryCheck,
 ) -> Result<Experiment> {
     let arm = arm_params(raw.arm.unwrap_or_default())?;
     let c = raw.controllers.unwrap_or_default();
@@ -513,14 +536,16 @@ fn validate(
         )?;
     }
     let duration = run_duration(&config, &traj_raw, &*trajectory)?;
-    check_trajectory(
-        &*trajectory,
-        sim.plant().arm().params(),
-        config.singularity_margin_m,
-        config.period(),
-        duration,
-    )
-    .map_err(|e| ExperimentError::from(e).context("`trajectory`"))?;
+    if check == TrajectoryCheck::Sample {
+        check_trajectory(
+            &*trajectory,
+            sim.plant().arm().params(),
+            config.singularity_margin_m,
+            config.period(),
+            duration,
+        )
+        .map_err(|e| ExperimentError::from(e).context("`trajectory`"))?;
+    }
     let settings = settings::settings(
         &arm,
         &gains,

@@ -291,6 +291,51 @@ pub fn apply_overrides(text: &str, overrides: &[Override]) -> Result<String> {
     })
 }
 
+/// The sections whose keys [`fuzzymap_sim::check_trajectory`]'s verdict cannot depend on: the plant's
+/// non-idealities (its lengths are `[arm]`'s), the gains and the maps.
+const TRAJECTORY_FREE_SECTIONS: [&str; 3] = ["plant.", "controllers.", "mapping."];
+
+/// Whether no override can change the trajectory's samples or their check: every key is one
+/// of `[plant]`, `[controllers]` or `[mapping]` (not the trajectory, the control rate, the run
+/// length, the singularity margin or the arm's lengths). A sweep run for which this holds
+/// shares the unvaried experiment's trajectory check ([`parse_varied`]) and samples
+/// (`fuzzymap_sim::Simulator::run_on`).
+pub fn trajectory_unvaried(overrides: &[Override]) -> bool {
+    overrides.iter().all(|o| {
+        TRAJECTORY_FREE_SECTIONS
+            .iter()
+            .any(|s| o.key.starts_with(s))
+    })
+}
+
+/// [`parse_with_overrides`] for one run of a sweep over an experiment that [`crate::parse`]
+/// has accepted unvaried: when no override touches a key the trajectory check depends on (only
+/// keys of `[plant]`, `[controllers]` and `[mapping]`), the loader does not sample the
+/// trajectory again (20,001 evaluations of Eq. 19, ~1 ms, about 7 % of a run; issue 12), since
+/// the check's verdict is the unvaried experiment's. The run's reference sampling
+/// (`fuzzymap_sim::Simulator::run`) checks every sample it uses all the same.
+///
+/// # Errors
+/// Those of [`parse_with_overrides`]; with a trajectory the unvaried experiment did not have,
+/// those of its check too.
+pub fn parse_varied(
+    text: &str,
+    source: &str,
+    base: Option<&std::path::Path>,
+    overrides: &[Override],
+) -> Result<crate::Experiment> {
+    let text = apply_overrides(text, overrides).map_err(|cause| ExperimentError::InFile {
+        file: source.to_owned(),
+        cause: Box::new(cause),
+    })?;
+    let check = if trajectory_unvaried(overrides) {
+        crate::load::TrajectoryCheck::Known
+    } else {
+        crate::load::TrajectoryCheck::Sample
+    };
+    crate::load::parse_checking(&text, source, base, check)
+}
+
 /// [`apply_overrides`] then [`crate::parse`]: the validated experiment with the overrides.
 ///
 /// # Errors

@@ -2,7 +2,8 @@
 //! unknown keys named with the table's known keys, values validated as usual.
 
 use fuzzymap_experiment::{
-    apply_overrides, known_keys, parse, parse_with_overrides, Override, OverrideValue, PAPER_TOML,
+    apply_overrides, known_keys, parse, parse_varied, parse_with_overrides, Override,
+    OverrideValue, PAPER_TOML,
 };
 use fuzzymap_sim::{Plant, PlantScales};
 
@@ -164,4 +165,25 @@ fn a_later_override_wins_and_the_text_round_trips() {
             .sim,
         parse(PAPER_TOML, "t", None).unwrap().sim
     );
+}
+
+/// A sweep run's loader (`parse_varied`) skips the trajectory check only when no override can
+/// change its verdict: a plant key gives the experiment `parse_with_overrides` gives; a key of
+/// `[simulation]` that makes Eq. 19 unreachable is refused as `parse_with_overrides` refuses it.
+#[test]
+fn a_sweep_run_checks_the_trajectory_when_a_key_it_depends_on_varies() {
+    let plant_key = [set("plant.mass_scale", OverrideValue::Float(1.1))];
+    let varied = parse_varied(PAPER_TOML, "paper", None, &plant_key).unwrap();
+    let full = parse_with_overrides(PAPER_TOML, "paper", None, &plant_key).unwrap();
+    assert_eq!(varied.sim, full.sim);
+    assert_eq!(varied.settings, full.settings);
+    // r_max = l1 + l2 − 0.2 = 0.3 m, inside Eq. 19's 0.31 … 0.47 m.
+    let margin = [set(
+        "simulation.singularity_margin_m",
+        OverrideValue::Float(0.2),
+    )];
+    let want = parse_with_overrides(PAPER_TOML, "paper", None, &margin).unwrap_err();
+    let got = parse_varied(PAPER_TOML, "paper", None, &margin).unwrap_err();
+    assert_eq!(got.to_string(), want.to_string());
+    assert!(got.to_string().contains("trajectory"), "{got}");
 }

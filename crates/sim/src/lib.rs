@@ -26,6 +26,7 @@ pub use nd::{
 };
 pub use observer::{CsvLog, Observer, Recording, Sample, LOG_COLUMNS};
 pub use plant::{Plant, PlantScales};
+pub use references::References;
 pub use rng::NormalRng;
 pub use sensor::{Noise, SensorConfig, VelocitySource};
 pub use sim::{InitialState, RunOutput, SimConfig, Simulator};

@@ -73,6 +73,8 @@ pub struct Plant {
     friction: Friction,
     /// `friction.saturation_speed()`, rad/s (computed once).
     saturation_speed: f64,
+    /// No joint has a Stribeck term (F_s = F_c): above the saturation speed τ_c = ±F_c.
+    kinetic_only: bool,
     actuator: ActuatorLag,
 }
 
@@ -86,6 +88,7 @@ impl Plant {
             arm: Arm::new(params)?,
             friction: Friction::default(),
             saturation_speed: Friction::default().saturation_speed(),
+            kinetic_only: true,
             actuator: ActuatorLag::none(),
         })
     }
@@ -107,6 +110,7 @@ impl Plant {
         friction.validate()?;
         self.friction = friction;
         self.saturation_speed = friction.saturation_speed();
+        self.kinetic_only = !friction.has_stribeck();
         Ok(self)
     }
 
@@ -297,8 +301,18 @@ impl Plant {
         tau: Vec2<f64>,
         frictionless: bool,
     ) -> Vec2<f64> {
+        let sat = self.saturation_speed;
         let net = if frictionless {
             tau
+        } else if self.kinetic_only && qd[0].abs() >= sat && qd[1].abs() >= sat {
+            // Both joints beyond the saturation speed, no Stribeck term: τ_c = F_c sgn(q̇)
+            // per joint, what `coulomb` returns there, bit for bit (performance, issue 12:
+            // the common case of a friction sweep).
+            let fc = self.friction.coulomb_nm;
+            [
+                tau[0] - fc[0].copysign(qd[0]),
+                tau[1] - fc[1].copysign(qd[1]),
+            ]
         } else {
             let tc = self.coulomb(qd);
             [tau[0] - tc[0], tau[1] - tc[1]]
@@ -317,6 +331,7 @@ fn all_finite(vs: &[Vec2<f64>]) -> bool {
 mod tests {
     use super::*;
     use crate::SimError;
+    use fuzzymap_real::Real;
 
     fn plant() -> Plant {
         Plant::new(ArmParams::table1()).unwrap()
@@ -357,6 +372,52 @@ mod tests {
         let err = p.rk4_step(&huge, [0.0, 0.0], 1e-4).unwrap_err();
         assert!(matches!(err, SimError::Arm(_)), "{err}");
         assert!(p.acceleration(huge.q, huge.qd, [0.0; 2]).is_ok());
+    }
+
+    proptest::proptest! {
+        /// The stage's shortcut for kinetic friction beyond the saturation speed is the
+        /// general τ − τ_c(q̇), bit for bit, around the threshold and far from it, with and
+        /// without a Stribeck term and for both sign models.
+        #[test]
+        fn the_kinetic_shortcut_is_the_friction_model_bit_for_bit(
+            ulps in -3_i64..3,
+            base in proptest::sample::select(vec![0.0, 0.5, 1.0, 1.0, 40.0]),
+            signs in proptest::sample::select(vec![[1.0, 1.0], [1.0, -1.0], [-1.0, -1.0]]),
+            other in -2.0..2.0_f64,
+            fc in 0.0..2.0_f64,
+            stribeck in proptest::bool::ANY,
+            sign_model in proptest::bool::ANY,
+            q2 in -3.0..3.0_f64,
+            t0 in -50.0..50.0_f64,
+            t1 in -50.0..50.0_f64,
+        ) {
+            let sign = if sign_model {
+                CoulombModel::Sign
+            } else {
+                CoulombModel::Tanh { velocity_scale: 1e-3 }
+            };
+            let friction = Friction {
+                coulomb_nm: [fc, 0.5 * fc],
+                static_nm: if stribeck { [1.5 * fc + 0.1, fc] } else { [fc, 0.5 * fc] },
+                sign,
+                ..Friction::default()
+            };
+            let p = plant().with_friction(friction).unwrap();
+            let sat = friction.saturation_speed();
+            let at = if sat.is_finite() { sat } else { 1.0 };
+            let v = f64::from_bits(((base * at).to_bits() as i64 + ulps).max(0) as u64);
+            let qd = [signs[0] * v, signs[1] * (v + other.abs() * at)];
+            let tau = [t0, t1];
+            let sc = Real::sin_cos(q2);
+            let got = p.stage(sc, qd, tau, false);
+            let tc = p.coulomb(qd);
+            let want = StageInertia::new(&p.arm, sc)
+                .acceleration(&p.arm, qd, [tau[0] - tc[0], tau[1] - tc[1]]);
+            proptest::prop_assert_eq!(
+                [got[0].to_bits(), got[1].to_bits()],
+                [want[0].to_bits(), want[1].to_bits()]
+            );
+        }
     }
 
     /// A finite step passes the check: the result is what ten single steps give.

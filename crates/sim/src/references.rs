@@ -61,6 +61,54 @@ pub(crate) fn sample_references<T: Trajectory + ?Sized>(
     Ok(refs)
 }
 
+/// A trajectory sampled for runs ([`Simulator::references`](crate::Simulator::references)):
+/// p_d, ṗ_d, p̈_d at every control sample t_k = k / rate, checked as
+/// [`sample_references`] checks them, with the jump times inside the run, for the settings that
+/// sampled it. [`Simulator::run_on`](crate::Simulator::run_on) runs on it, so that the runs of a
+/// sweep that share one trajectory and rate sample it once (performance, issue 12: 20,001
+/// evaluations of Eq. 19 and their checks, about 7 % of a run).
+#[derive(Debug, Clone, PartialEq)]
+pub struct References {
+    /// The samples, k = 0 … N.
+    pub(crate) samples: Vec<TaskReference<f64>>,
+    /// Jump times before the run's end, s.
+    pub(crate) jumps: Vec<f64>,
+    /// The run length, s.
+    pub(crate) duration_s: f64,
+    /// What the samples and their check depend on besides the trajectory.
+    pub(crate) basis: SamplingBasis,
+}
+
+/// The settings a [`References`] was sampled and checked for (compared bit for bit).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct SamplingBasis {
+    /// Control rate, Hz.
+    pub(crate) rate_hz: f64,
+    /// Singularity margin, m.
+    pub(crate) margin_m: f64,
+    /// The plant's l1 and l2, m.
+    pub(crate) lengths_m: [f64; 2],
+    /// The configured run length, s (`None`: the trajectory's).
+    pub(crate) duration_s: Option<f64>,
+}
+
+impl References {
+    /// The number of samples N + 1.
+    pub fn len(&self) -> usize {
+        self.samples.len()
+    }
+
+    /// Whether there is no sample (never, for a sampled trajectory).
+    pub fn is_empty(&self) -> bool {
+        self.samples.is_empty()
+    }
+
+    /// The run length, s.
+    pub fn duration_s(&self) -> f64 {
+        self.duration_s
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

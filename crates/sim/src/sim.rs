@@ -7,7 +7,7 @@ use crate::error::{Result, SimError};
 use crate::metrics::{Metrics, MetricsCollector};
 use crate::observer::{Observer, Sample};
 use crate::plant::Plant;
-use crate::references::sample_references;
+use crate::references::{sample_references, References, SamplingBasis};
 use crate::sensor::{Sensor, SensorConfig};
 use crate::trajectory::{sample_count, Trajectory};
 
@@ -199,19 +199,67 @@ impl Simulator {
     /// # Errors
     /// [`SimError::Arm`] when p_d(0) is unreachable.
     pub fn initial_state<T: Trajectory + ?Sized>(&self, trajectory: &T) -> Result<JointState<f64>> {
+        self.initial_state_at(trajectory.reference(0.0).p)
+    }
+
+    /// The start state with p_d(0) = `p0` (m).
+    fn initial_state_at(&self, p0: [f64; 2]) -> Result<JointState<f64>> {
         match self.config.initial {
             InitialState::Given(s) => Ok(s),
             InitialState::RestAtReference => {
-                let p0 = trajectory.reference(0.0).p;
                 let q = self.plant.arm().inverse_kinematics(p0, Elbow::Positive)?;
                 Ok(JointState { q, qd: [0.0, 0.0] })
             }
         }
     }
 
+    /// What [`References`] sampled by this simulator depend on besides the trajectory.
+    fn sampling_basis(&self) -> SamplingBasis {
+        let p = self.plant.arm().params();
+        SamplingBasis {
+            rate_hz: self.config.control_rate_hz,
+            margin_m: self.config.singularity_margin_m,
+            lengths_m: [p.l1, p.l2],
+            duration_s: self.config.duration_s,
+        }
+    }
+
+    /// `trajectory` sampled at this simulator's control times t_k = k·Ts, k = 0 … N (N =
+    /// ⌊duration/Ts⌋), and checked: what [`run`](Self::run) does first. Any simulator with the
+    /// same control rate, singularity margin, arm lengths and duration setting can
+    /// [`run_on`](Self::run_on) it (a sweep over the plant's or the controllers' keys samples
+    /// its trajectory once).
+    ///
+    /// # Errors
+    /// [`SimError::Unreachable`] / [`SimError::NonFiniteReference`] naming the first bad time.
+    pub fn references<T: Trajectory + ?Sized>(&self, trajectory: &T) -> Result<References> {
+        let cfg = &self.config;
+        let duration = cfg.duration_s.unwrap_or_else(|| trajectory.duration());
+        let n = sample_count(duration, cfg.period());
+        let samples = sample_references(
+            trajectory,
+            self.plant.arm().params(),
+            cfg.singularity_margin_m,
+            cfg.control_rate_hz,
+            n,
+        )?;
+        let jumps = trajectory
+            .jump_times()
+            .into_iter()
+            .filter(|&t| t < duration)
+            .collect();
+        Ok(References {
+            samples,
+            jumps,
+            duration_s: duration,
+            basis: self.sampling_basis(),
+        })
+    }
+
     /// Runs the closed loop over t_k = k·Ts, k = 0 … N (N = ⌊duration/Ts⌋): at each sample the
     /// controller sees the measurement, its torque (saturated) is held while the plant advances
-    /// by `substeps` RK4 steps. `observer` sees every sample.
+    /// by `substeps` RK4 steps. `observer` sees every sample. [`references`](Self::references)
+    /// then [`run_on`](Self::run_on).
     ///
     /// # Errors
     /// Before the run: [`SimError::Unreachable`] / [`SimError::NonFiniteReference`] for a bad
@@ -228,31 +276,47 @@ impl Simulator {
         T: Trajectory + ?Sized,
         O: Observer + ?Sized,
     {
+        self.run_on(controller, &self.references(trajectory)?, observer)
+    }
+
+    /// [`run`](Self::run) on a trajectory already sampled, by this simulator or one with the
+    /// same control rate, singularity margin, arm lengths and duration setting: the same run,
+    /// bit for bit.
+    ///
+    /// # Errors
+    /// [`SimError::InvalidSetting`] (key `references`) for references sampled under other
+    /// settings; then those of [`run`](Self::run) during the run.
+    pub fn run_on<C, O>(
+        &self,
+        controller: &mut C,
+        references: &References,
+        observer: &mut O,
+    ) -> Result<RunOutput>
+    where
+        C: Controller<f64> + ?Sized,
+        O: Observer + ?Sized,
+    {
+        if references.basis != self.sampling_basis() {
+            return Err(SimError::InvalidSetting {
+                key: "references",
+                value: format!("{:?}", references.basis),
+                expected: "references sampled with this simulator's control rate, singularity \
+                           margin, arm lengths and duration",
+            });
+        }
         let cfg = &self.config;
         let ts = cfg.period();
-        let duration = cfg.duration_s.unwrap_or_else(|| trajectory.duration());
         let arm = self.plant.arm();
-        let n = sample_count(duration, ts);
-        let references = sample_references(
-            trajectory,
-            arm.params(),
-            cfg.singularity_margin_m,
-            cfg.control_rate_hz,
-            n,
-        )?;
+        let samples = &references.samples;
+        let n = samples.len() - 1;
         let mut sensor = Sensor::new(cfg.sensor, arm.params().kr, ts);
-        let jumps = trajectory
-            .jump_times()
-            .into_iter()
-            .filter(|&t| t < duration)
-            .collect();
-        let mut metrics = MetricsCollector::new(jumps, cfg.exclude_after_jump_s);
-        let initial_state = self.initial_state(trajectory)?;
+        let mut metrics = MetricsCollector::new(references.jumps.clone(), cfg.exclude_after_jump_s);
+        let initial_state = self.initial_state_at(samples[0].p)?;
         let mut state = initial_state;
         let dt = ts / cfg.substeps as f64;
         let mut t = 0.0;
         let mut actuator = self.plant.actuator();
-        for (k, &reference) in references.iter().enumerate() {
+        for (k, &reference) in samples.iter().enumerate() {
             t = k as f64 / cfg.control_rate_hz;
             let sample = self.sample(k, t, &state, controller, reference, &mut sensor)?;
             metrics.push_with_norm(

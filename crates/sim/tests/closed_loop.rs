@@ -191,3 +191,52 @@ fn invalid_settings_name_the_key() {
         assert!(err.to_string().contains(key), "{err}");
     }
 }
+
+/// A trajectory sampled once ([`Simulator::references`]) runs any simulator with the same
+/// rate, margin, lengths and duration setting, bit for bit as `run` (a sweep over plant keys
+/// shares it), and is refused, naming `references`, by one with another rate.
+#[test]
+fn shared_references_give_the_run_bit_for_bit_and_other_settings_refuse_them() {
+    let config = SimConfig {
+        duration_s: Some(2.0),
+        ..SimConfig::default()
+    };
+    let nominal = simulator(config);
+    let shared = nominal.references(&Eq19::paper()).unwrap();
+    assert_eq!(shared.len(), 2001);
+    let heavier = Plant::new(
+        fuzzymap_sim::PlantScales {
+            mass: 1.2,
+            ..Default::default()
+        }
+        .apply(&ArmParams::table1()),
+    )
+    .unwrap();
+    let varied = Simulator::new(config, heavier).unwrap();
+    let mut a = PdMbt::new(arm(), Gains::mbt_table2()).unwrap();
+    let mut b = PdMbt::new(arm(), Gains::mbt_table2()).unwrap();
+    let want = varied.run(&mut a, &Eq19::paper(), &mut ()).unwrap();
+    let got = varied.run_on(&mut b, &shared, &mut ()).unwrap();
+    assert_eq!(format!("{got:?}"), format!("{want:?}"));
+    let other_rate = simulator(SimConfig {
+        control_rate_hz: 500.0,
+        ..config
+    });
+    let err = other_rate
+        .run_on(
+            &mut PdMbt::new(arm(), Gains::mbt_table2()).unwrap(),
+            &shared,
+            &mut (),
+        )
+        .unwrap_err();
+    assert!(
+        matches!(
+            err,
+            SimError::InvalidSetting {
+                key: "references",
+                ..
+            }
+        ),
+        "{err}"
+    );
+}

@@ -188,7 +188,8 @@ pub(crate) fn sweep(
         .filter(|r| shard.map_or(true, |(k, n)| r % n == k))
         .collect();
     let mut rows = setup.nominal();
-    rows.extend(setup.sweep(vary, seed, &chosen));
+    let shared = setup.shared_references();
+    rows.extend(setup.sweep(vary, seed, &chosen, shared.as_ref()));
     let mut arguments = json!({
         "experiment": setup.source,
         "runs": runs,

@@ -10,6 +10,7 @@ use fuzzymap_experiment::{
     self as experiment, sample_text, sweep_overrides, ControllerId, Override, Vary,
 };
 use fuzzymap_mapping::MapSet;
+use fuzzymap_sim::References;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
@@ -72,8 +73,18 @@ impl Setup<'_> {
         Ok(())
     }
 
-    /// One run: the experiment with `ovr`, every controller on it.
-    fn run(&self, run: Option<usize>, ovr: &[Override]) -> Vec<Row> {
+    /// The unvaried experiment's trajectory, sampled and checked; `None` when it does not load
+    /// or its trajectory fails the check (the nominal rows say why).
+    pub(super) fn shared_references(&self) -> Option<References> {
+        let exp = experiment::parse(&self.text, &self.source, self.base).ok()?;
+        exp.sim.references(&*exp.trajectory).ok()
+    }
+
+    /// One run: the experiment with `ovr`, every controller on it. `shared`: the unvaried
+    /// experiment's sampled trajectory ([`Setup::shared_references`]); a run that varies no key
+    /// the trajectory depends on ([`experiment::trajectory_unvaried`]) neither checks
+    /// ([`experiment::parse_varied`]) nor samples it again (issue 12: ~7 % of a run).
+    fn run(&self, run: Option<usize>, ovr: &[Override], shared: Option<&References>) -> Vec<Row> {
         let samples: Vec<String> = ovr.iter().map(|o| sample_text(&o.value)).collect();
         let row = |c: ControllerId, status: &str, metrics: Vec<String>, reason: String| Row {
             run,
@@ -83,7 +94,13 @@ impl Setup<'_> {
             metrics,
             reason,
         };
-        let exp = match experiment::parse_with_overrides(&self.text, &self.source, self.base, ovr) {
+        let shared = shared.filter(|_| experiment::trajectory_unvaried(ovr));
+        let parsed = if shared.is_some() {
+            experiment::parse_varied(&self.text, &self.source, self.base, ovr)
+        } else {
+            experiment::parse_with_overrides(&self.text, &self.source, self.base, ovr)
+        };
+        let exp = match parsed {
             Ok(e) => e,
             Err(e) => {
                 let reason = e.to_string();
@@ -97,18 +114,26 @@ impl Setup<'_> {
         let ok = if run.is_some() { "ok" } else { "nominal" };
         self.controllers
             .iter()
-            .map(|&c| match self.simulate(&exp, c) {
+            .map(|&c| match self.simulate(&exp, c, shared) {
                 Ok(m) => row(c, ok, m, String::new()),
                 Err(e) => row(c, "failed", Vec::new(), format!("{e:#}")),
             })
             .collect()
     }
 
-    fn simulate(&self, exp: &experiment::Experiment, c: ControllerId) -> Result<Vec<String>> {
+    fn simulate(
+        &self,
+        exp: &experiment::Experiment,
+        c: ControllerId,
+        shared: Option<&References>,
+    ) -> Result<Vec<String>> {
         let empty = MapSet::default();
         let maps = self.maps.get(c.key()).unwrap_or(&empty);
         let mut ctl = experiment::controller(exp, c, maps)?;
-        let out = exp.sim.run(&mut *ctl, &*exp.trajectory, &mut ())?;
+        let out = match shared {
+            Some(r) => exp.sim.run_on(&mut *ctl, r, &mut ())?,
+            None => exp.sim.run(&mut *ctl, &*exp.trajectory, &mut ())?,
+        };
         Ok(flat_metrics(&out.metrics)?
             .into_iter()
             .map(|(_, v)| format!("{v}"))
@@ -117,11 +142,18 @@ impl Setup<'_> {
 
     /// The nominal rows (the unvaried experiment), one per controller.
     pub(super) fn nominal(&self) -> Vec<Row> {
-        self.run(None, &[])
+        self.run(None, &[], None)
     }
 
-    /// The rows of `runs` in run order, each run's controllers in the given order.
-    pub(super) fn sweep(&self, vary: &[Vary], seed: u64, runs: &[usize]) -> Vec<Row> {
+    /// The rows of `runs` in run order, each run's controllers in the given order; `shared`
+    /// as for `run`.
+    pub(super) fn sweep(
+        &self,
+        vary: &[Vary],
+        seed: u64,
+        runs: &[usize],
+        shared: Option<&References>,
+    ) -> Vec<Row> {
         let bar = ProgressBar::new(runs.len() as u64);
         if let Ok(s) = ProgressStyle::with_template(
             "{elapsed_precise} [{bar:30}] {pos}/{len} runs, {per_sec}, ETA {eta}",
@@ -132,7 +164,7 @@ impl Setup<'_> {
         let rows: Vec<Vec<Row>> = runs
             .par_iter()
             .map(|&r| {
-                let rows = self.run(Some(r), &sweep_overrides(vary, seed, r));
+                let rows = self.run(Some(r), &sweep_overrides(vary, seed, r), shared);
                 bar.inc(1);
                 rows
             })
