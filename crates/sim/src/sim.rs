@@ -304,13 +304,33 @@ impl Simulator {
                            margin, arm lengths and duration",
             });
         }
+        self.run_samples(
+            controller,
+            &references.samples,
+            references.jumps.clone(),
+            observer,
+        )
+    }
+
+    /// The closed loop of [`run_on`](Self::run_on) over `samples` (k = 0 … N), `jumps` the
+    /// jump times before the end.
+    fn run_samples<C, O>(
+        &self,
+        controller: &mut C,
+        samples: &[TaskReference<f64>],
+        jumps: Vec<f64>,
+        observer: &mut O,
+    ) -> Result<RunOutput>
+    where
+        C: Controller<f64> + ?Sized,
+        O: Observer + ?Sized,
+    {
         let cfg = &self.config;
         let ts = cfg.period();
         let arm = self.plant.arm();
-        let samples = &references.samples;
         let n = samples.len() - 1;
         let mut sensor = Sensor::new(cfg.sensor, arm.params().kr, ts);
-        let mut metrics = MetricsCollector::new(references.jumps.clone(), cfg.exclude_after_jump_s);
+        let mut metrics = MetricsCollector::new(jumps, cfg.exclude_after_jump_s);
         let initial_state = self.initial_state_at(samples[0].p)?;
         let mut state = initial_state;
         let dt = ts / cfg.substeps as f64;
