@@ -19,6 +19,7 @@ use serde::de::{self, Deserialize, Deserializer, Visitor};
 use toml::{Table, Value};
 
 use crate::error::{ExperimentError, Result};
+use crate::load::TrajectoryCheck;
 use crate::raw::{RawArm, RawControllers, RawExperiment, RawGains, RawPlant, RawSimulation};
 
 /// A value an override sets.
@@ -324,15 +325,26 @@ pub fn parse_varied(
     base: Option<&std::path::Path>,
     overrides: &[Override],
 ) -> Result<crate::Experiment> {
+    let check = if trajectory_unvaried(overrides) {
+        TrajectoryCheck::Known
+    } else {
+        TrajectoryCheck::Sample
+    };
+    parse_overridden(text, source, base, overrides, check)
+}
+
+/// [`apply_overrides`], then the loader with the trajectory check as `check` says.
+fn parse_overridden(
+    text: &str,
+    source: &str,
+    base: Option<&std::path::Path>,
+    overrides: &[Override],
+    check: TrajectoryCheck,
+) -> Result<crate::Experiment> {
     let text = apply_overrides(text, overrides).map_err(|cause| ExperimentError::InFile {
         file: source.to_owned(),
         cause: Box::new(cause),
     })?;
-    let check = if trajectory_unvaried(overrides) {
-        crate::load::TrajectoryCheck::Known
-    } else {
-        crate::load::TrajectoryCheck::Sample
-    };
     crate::load::parse_checking(&text, source, base, check)
 }
 
@@ -347,9 +359,5 @@ pub fn parse_with_overrides(
     base: Option<&std::path::Path>,
     overrides: &[Override],
 ) -> Result<crate::Experiment> {
-    let text = apply_overrides(text, overrides).map_err(|cause| ExperimentError::InFile {
-        file: source.to_owned(),
-        cause: Box::new(cause),
-    })?;
-    crate::parse(&text, source, base)
+    parse_overridden(text, source, base, overrides, TrajectoryCheck::Sample)
 }
