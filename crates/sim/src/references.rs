@@ -63,9 +63,10 @@ pub(crate) fn sample_references<T: Trajectory + ?Sized>(
 
 /// A trajectory sampled for runs ([`Simulator::references`](crate::Simulator::references)):
 /// p_d, ṗ_d, p̈_d at every control sample t_k = k / rate, checked as
-/// [`sample_references`] checks them, with the jump times inside the run, for the settings that
-/// sampled it. [`Simulator::run_on`](crate::Simulator::run_on) runs on it, so that the runs of a
-/// sweep that share one trajectory and rate sample it once (performance, issue 12: 20,001
+/// [`check_trajectory`](crate::check_trajectory) checks a trajectory, with the jump times
+/// inside the run, for the settings that sampled it.
+/// [`Simulator::run_on`](crate::Simulator::run_on) runs on it, so that the runs of a sweep
+/// that share one trajectory and rate sample it once (performance, issue 12: 20,001
 /// evaluations of Eq. 19 and their checks, about 7 % of a run).
 #[derive(Debug, Clone, PartialEq)]
 pub struct References {
