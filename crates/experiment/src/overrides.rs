@@ -292,8 +292,8 @@ pub fn apply_overrides(text: &str, overrides: &[Override]) -> Result<String> {
     })
 }
 
-/// The sections whose keys [`fuzzymap_sim::check_trajectory`]'s verdict cannot depend on: the plant's
-/// non-idealities (its lengths are `[arm]`'s), the gains and the maps.
+/// The sections whose keys [`fuzzymap_sim::check_trajectory`]'s verdict cannot depend on:
+/// the plant's non-idealities (its lengths are `[arm]`'s), the gains and the maps.
 const TRAJECTORY_FREE_SECTIONS: [&str; 3] = ["plant.", "controllers.", "mapping."];
 
 /// Whether no override can change the trajectory's samples or their check: every key is one

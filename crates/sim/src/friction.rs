@@ -233,9 +233,21 @@ impl Friction {
     /// [`torque`](Self::torque), bit for bit, given `saturation_speed` =
     /// [`tanh_saturation_speed`] of the tanh model's ε (∞ for the sign model): a joint at
     /// |q̇| ≥ it has sgn_ε(q̇) = ±1 (the sign of q̇) without the division q̇/ε, which leaves
-    /// the RK4 stages' velocity chain (performance, issue 12).
-    #[inline]
-    pub(crate) fn torque_saturating(&self, qd: Vec2<f64>, saturation_speed: f64) -> Vec2<f64> {
+    /// the RK4 stages' velocity chain (performance, issue 12). `kinetic_only` =
+    /// `!has_stribeck()` (computed once): then both joints at that speed or above take ±F_c
+    /// at once, without the per-joint Stribeck test (the common case of a friction sweep).
+    #[inline(always)]
+    pub(crate) fn torque_saturating(
+        &self,
+        qd: Vec2<f64>,
+        saturation_speed: f64,
+        kinetic_only: bool,
+    ) -> Vec2<f64> {
+        if kinetic_only && qd[0].abs() >= saturation_speed && qd[1].abs() >= saturation_speed {
+            // level = F_c without a Stribeck term: what `joint` below returns, bit for bit.
+            let fc = self.coulomb_nm;
+            return [fc[0].copysign(qd[0]), fc[1].copysign(qd[1])];
+        }
         let joint = |j: usize| {
             let v = qd[j];
             // level ≥ 0 finite: level · (±1) is ±level exactly, −0 included.
@@ -442,12 +454,16 @@ mod tests {
             let v = if at_threshold { t } else { base * 20.0 * eps };
             let v = sign * f64::from_bits((v.to_bits() as i64 + ulps).max(0) as u64);
             let qd = [v, -0.7 * v];
-            let (got, want) = (f.torque_saturating(qd, t), f.torque(qd));
+            let (got, want) = (f.torque_saturating(qd, t, !f.has_stribeck()), f.torque(qd));
             for j in 0..2 {
                 proptest::prop_assert_eq!(got[j].to_bits(), want[j].to_bits(), "{} {}", v, j);
             }
             let sign_model = Friction { sign: CoulombModel::Sign, ..f };
-            let got = sign_model.torque_saturating(qd, sign_model.saturation_speed());
+            let got = sign_model.torque_saturating(
+                qd,
+                sign_model.saturation_speed(),
+                !sign_model.has_stribeck(),
+            );
             let want = sign_model.torque(qd);
             proptest::prop_assert_eq!(got[0].to_bits(), want[0].to_bits());
         }

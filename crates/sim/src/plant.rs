@@ -73,7 +73,7 @@ pub struct Plant {
     friction: Friction,
     /// `friction.saturation_speed()`, rad/s (computed once).
     saturation_speed: f64,
-    /// No joint has a Stribeck term (F_s = F_c): above the saturation speed τ_c = ±F_c.
+    /// `!friction.has_stribeck()` (computed once): above the saturation speed τ_c = ±F_c.
     kinetic_only: bool,
     actuator: ActuatorLag,
 }
@@ -141,7 +141,8 @@ impl Plant {
     /// Coulomb + Stribeck friction torque τ_c(q̇), N m.
     #[inline]
     pub fn coulomb(&self, qd: Vec2<f64>) -> Vec2<f64> {
-        self.friction.torque_saturating(qd, self.saturation_speed)
+        self.friction
+            .torque_saturating(qd, self.saturation_speed, self.kinetic_only)
     }
 
     /// Joint acceleration q̈, rad/s², under the joint torque τ, N m.
@@ -235,7 +236,6 @@ impl Plant {
         d0: f64,
     ) -> Result<(JointState<f64>, f64)> {
         let frictionless = self.friction.is_zero();
-        let add = |a: Vec2<f64>, b: Vec2<f64>, h: f64| [a[0] + h * b[0], a[1] + h * b[1]];
         let half = 0.5 * dt;
         let w = s.qd[1];
         let sc0 = pivot.sin_cos_at(d0);
@@ -278,7 +278,6 @@ impl Plant {
     #[cold]
     #[inline(never)]
     fn check_stages(&self, s: &JointState<f64>, tau: Vec2<f64>, dt: f64) -> Result<()> {
-        let add = |a: Vec2<f64>, b: Vec2<f64>, h: f64| [a[0] + h * b[0], a[1] + h * b[1]];
         let half = 0.5 * dt;
         let k1 = self.acceleration(s.q, s.qd, tau)?;
         let (q2, v2) = (add(s.q, s.qd, half), add(s.qd, k1, half));
@@ -301,24 +300,20 @@ impl Plant {
         tau: Vec2<f64>,
         frictionless: bool,
     ) -> Vec2<f64> {
-        let sat = self.saturation_speed;
         let net = if frictionless {
             tau
-        } else if self.kinetic_only && qd[0].abs() >= sat && qd[1].abs() >= sat {
-            // Both joints beyond the saturation speed, no Stribeck term: τ_c = F_c sgn(q̇)
-            // per joint, what `coulomb` returns there, bit for bit (performance, issue 12:
-            // the common case of a friction sweep).
-            let fc = self.friction.coulomb_nm;
-            [
-                tau[0] - fc[0].copysign(qd[0]),
-                tau[1] - fc[1].copysign(qd[1]),
-            ]
         } else {
             let tc = self.coulomb(qd);
             [tau[0] - tc[0], tau[1] - tc[1]]
         };
         StageInertia::new(&self.arm, sc).acceleration(&self.arm, qd, net)
     }
+}
+
+/// a + h b, per joint (an RK4 stage's state).
+#[inline(always)]
+fn add(a: Vec2<f64>, b: Vec2<f64>, h: f64) -> Vec2<f64> {
+    [a[0] + h * b[0], a[1] + h * b[1]]
 }
 
 /// Every component finite (no short circuit: one branch for all).

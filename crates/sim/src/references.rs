@@ -74,8 +74,6 @@ pub struct References {
     pub(crate) samples: Vec<TaskReference<f64>>,
     /// Jump times before the run's end, s.
     pub(crate) jumps: Vec<f64>,
-    /// The run length, s.
-    pub(crate) duration_s: f64,
     /// What the samples and their check depend on besides the trajectory.
     pub(crate) basis: SamplingBasis,
 }
@@ -102,11 +100,6 @@ impl References {
     /// Whether there is no sample (never, for a sampled trajectory).
     pub fn is_empty(&self) -> bool {
         self.samples.is_empty()
-    }
-
-    /// The run length, s.
-    pub fn duration_s(&self) -> f64 {
-        self.duration_s
     }
 }
 

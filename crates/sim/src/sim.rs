@@ -251,7 +251,6 @@ impl Simulator {
         Ok(References {
             samples,
             jumps,
-            duration_s: duration,
             basis: self.sampling_basis(),
         })
     }
